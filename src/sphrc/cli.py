@@ -1,0 +1,65 @@
+"""Command line: ``sphrc run CASE.yaml -o OUT.nc`` and ``sphrc bench``."""
+
+import argparse
+import sys
+
+import numba
+
+
+def _run(args):
+    from .config import ConfigError
+    from .output import provenance, write_netcdf
+    from .simulation import InstabilityError, Simulation
+
+    try:
+        sim = Simulation(args.case)
+    except ConfigError as err:
+        print(f"sphrc: invalid case {args.case}: {err}", file=sys.stderr)
+        return 2
+    p = sim.particles
+    if not args.quiet:
+        print(f"sphrc: {sim.case['name']}: {p.n} particles, {sim.nl.pairs / p.n:.1f} neighbours per "
+              f"particle, {numba.get_num_threads()} threads", file=sys.stderr)
+    status, code = "complete", 0
+    try:
+        history = sim.run(progress=not args.quiet)
+    except InstabilityError as err:
+        history, status, code = err.history, f"unstable: {err}", 3
+        print(f"sphrc: {err}; the history up to t = {err.time:.6e} s is kept in {args.output}",
+              file=sys.stderr)
+    ds = history.to_dataset()
+    ds.attrs.update(provenance(sim.case, title=f"sphrc run: {sim.case['name']}", status=status,
+                               particles=p.n, steps=sim.step_count,
+                               wall_time_s=round(getattr(sim, "wall_time", 0.0), 3)))
+    write_netcdf(ds, args.output)
+    return code
+
+
+def _bench(args):
+    from .bench import run_benchmark
+
+    run_benchmark(spacing=args.spacing, seconds=args.seconds)
+    return 0
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="sphrc", description=__doc__)
+    parser.add_argument("--threads", type=int, default=None, help="numba threads (default: all cores)")
+    sub = parser.add_subparsers(dest="command", required=True)
+    run = sub.add_parser("run", help="run one case and write its histories to netCDF")
+    run.add_argument("case", help="case YAML file")
+    run.add_argument("-o", "--output", required=True, help="output netCDF file")
+    run.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    run.set_defaults(func=_run)
+    bench = sub.add_parser("bench", help="time steps of a ~20,000-particle elastic block")
+    bench.add_argument("--spacing", type=float, default=0.005, help="particle spacing, m")
+    bench.add_argument("--seconds", type=float, default=10.0, help="timed wall-clock seconds")
+    bench.set_defaults(func=_bench)
+    args = parser.parse_args(argv)
+    if args.threads:
+        numba.set_num_threads(args.threads)
+    return args.func(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,120 @@
+"""Loading and validating configuration against JSON schemas (with defaults filled in).
+
+Every error names the key (dotted path), the offending value and what is allowed, and is
+raised before any computation starts.
+"""
+
+from importlib.resources import files
+
+import jsonschema
+import numpy as np
+import yaml
+
+
+class ConfigError(ValueError):
+    """An invalid configuration value."""
+
+
+def _with_defaults(cls):
+    validate_props = cls.VALIDATORS["properties"]
+
+    def set_defaults(validator, properties, instance, schema):
+        if isinstance(instance, dict):
+            for key, sub in properties.items():
+                if "default" in sub and key not in instance:
+                    instance[key] = _copy(sub["default"])
+        yield from validate_props(validator, properties, instance, schema)
+
+    return jsonschema.validators.extend(cls, {"properties": set_defaults})
+
+
+def _copy(value):
+    """Deep copy as plain Python types (numpy scalars and arrays, tuples become float/list)."""
+    if isinstance(value, dict):
+        return {str(k): _copy(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple, np.ndarray)):
+        return [_copy(v) for v in value]
+    if isinstance(value, np.generic):
+        return value.item()
+    return value
+
+
+_Validator = _with_defaults(jsonschema.Draft202012Validator)
+
+
+def load_schema(name):
+    """A schema shipped in ``sphrc/schemas``."""
+    return yaml.safe_load(files("sphrc").joinpath("schemas", f"{name}.schema.yaml").read_text())
+
+
+def _describe(err):
+    key = ".".join(str(p) for p in err.absolute_path) or "<top level>"
+    desc = err.schema.get("description", "")
+    if err.validator == "additionalProperties":
+        allowed = sorted(err.schema.get("properties", {}))
+        extra = sorted(set(err.instance) - set(allowed))
+        where = f"'{key}'" if err.absolute_path else "the top level"
+        return (f"unknown config key(s) {extra} in {where}; allowed keys: {allowed}")
+    if err.validator == "required":
+        return f"config section '{key}' lacks a required key: {err.message}"
+    rule = {
+        "exclusiveMinimum": f"must be > {err.validator_value}",
+        "minimum": f"must be >= {err.validator_value}",
+        "exclusiveMaximum": f"must be < {err.validator_value}",
+        "maximum": f"must be <= {err.validator_value}",
+        "enum": f"must be one of {err.validator_value}",
+        "type": f"must be of type {err.validator_value}",
+    }.get(err.validator, err.message)
+    return f"config key '{key}' = {err.instance!r} is not allowed: {rule}" + (f" ({desc})" if desc else "")
+
+
+def validate(config, schema):
+    """Validate ``config`` in place (defaults filled); raise ConfigError naming the key."""
+    validator = _Validator(schema)
+    errors = sorted(validator.iter_errors(config), key=lambda e: list(e.absolute_path))
+    if errors:
+        raise ConfigError("; ".join(_describe(e) for e in errors))
+    return config
+
+
+def load_case(path_or_dict):
+    """Read a case from a YAML file (or take a dict), validate it and check its consistency."""
+    if isinstance(path_or_dict, dict):
+        case = _copy(path_or_dict)
+    else:
+        with open(path_or_dict) as fh:
+            case = yaml.safe_load(fh) or {}
+    validate(case, load_schema("case"))
+    _check_case(case)
+    return case
+
+
+def _check_case(case):
+    geo = case["geometry"]
+    lower, upper, dx = np.array(geo["lower"]), np.array(geo["upper"]), geo["spacing"]
+    size = upper - lower
+    for k, axis in enumerate("xyz"):
+        if size[k] <= 0:
+            raise ConfigError(f"config key 'geometry.upper' = {geo['upper']} is not allowed: "
+                              f"must exceed geometry.lower = {geo['lower']} along {axis}")
+        cells = size[k] / dx
+        if abs(cells - round(cells)) > 1e-6 * max(cells, 1.0):
+            raise ConfigError(f"config key 'geometry.spacing' = {dx} is not allowed: the box edge "
+                              f"along {axis} ({size[k]} m) must be a whole number of spacings")
+    for axis, plane in case["symmetry"].items():
+        k = "xyz".index(axis)
+        if plane is not None and not (np.isclose(plane, lower[k]) or np.isclose(plane, upper[k])):
+            raise ConfigError(f"config key 'symmetry.{axis}' = {plane} is not allowed: a symmetry "
+                              f"plane must lie on a box face ({lower[k]} or {upper[k]})")
+    for n, wall in enumerate(case["walls"]):
+        if np.linalg.norm(wall["normal"]) == 0:
+            raise ConfigError(f"config key 'walls.{n}.normal' = {wall['normal']} is not allowed: "
+                              "must be a non-zero vector")
+    sol = case["solver"]
+    if sol["gradient_correction"] == "quadratic" and sol["hourglass_coefficient"] > 0:
+        raise ConfigError(f"config key 'solver.hourglass_coefficient' = {sol['hourglass_coefficient']} "
+                          "is not allowed with solver.gradient_correction = 'quadratic': must be 0 "
+                          "(the quadratic weights need no hourglass control; it makes them unstable)")
+    if case["time"]["output_interval"] > case["time"]["end"]:
+        raise ConfigError(f"config key 'time.output_interval' = {case['time']['output_interval']} "
+                          f"is not allowed: must not exceed time.end = {case['time']['end']}")

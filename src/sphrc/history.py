@@ -1,0 +1,69 @@
+"""Recorded time histories of a run, and their conversion to a CF-annotated xarray Dataset."""
+
+import numpy as np
+import xarray as xr
+
+# name: (units, long_name)
+SCALARS = {
+    "step": ("1", "time step number"),
+    "dt": ("s", "time step size"),
+    "kinetic_energy": ("J", "kinetic energy"),
+    "internal_energy": ("J", "work done by the stress (elastic energy plus dissipation)"),
+    "hourglass_work": ("J", "work done by the hourglass-control forces"),
+    "viscous_work": ("J", "work done by the artificial-viscosity forces"),
+    "contact_work": ("J", "work done by the contact forces"),
+    "gravity_work": ("J", "work done by gravity"),
+    "energy_error": ("J", "energy balance error: E_kin + E_int - sum of work - E_kin(0)"),
+    "min_pair_distance": ("m", "smallest distance between neighbouring particles"),
+    "max_speed": ("m s-1", "largest particle speed"),
+    "min_jacobian": ("1", "smallest determinant of the deformation gradient"),
+}
+
+
+class History:
+    """Samples appended during a run; ``to_dataset`` turns them into an xarray Dataset."""
+
+    def __init__(self, probe_names, wall_names):
+        self.probe_names = list(probe_names)
+        self.wall_names = list(wall_names)
+        self.time = []
+        self.scalars = {k: [] for k in SCALARS}
+        self.probe_displacement = []
+        self.probe_velocity = []
+        self.wall_force = []
+
+    def append(self, time, scalars, probe_displacement, probe_velocity, wall_force):
+        self.time.append(time)
+        for k in SCALARS:
+            self.scalars[k].append(scalars[k])
+        self.probe_displacement.append(np.array(probe_displacement, dtype=float).reshape(-1, 3))
+        self.probe_velocity.append(np.array(probe_velocity, dtype=float).reshape(-1, 3))
+        self.wall_force.append(np.array(wall_force, dtype=float).reshape(-1, 3))
+
+    def __len__(self):
+        return len(self.time)
+
+    def to_dataset(self):
+        n = len(self.time)
+        coords = {
+            "time": ("time", np.array(self.time), {"units": "s", "long_name": "simulated time",
+                                                   "standard_name": "time"}),
+            "component": ("component", np.array(["x", "y", "z"]), {"long_name": "vector component"}),
+            "probe": ("probe", np.array(self.probe_names, dtype=str), {"long_name": "probe name"}),
+            "wall": ("wall", np.array(self.wall_names, dtype=str), {"long_name": "rigid wall name"}),
+        }
+        data = {}
+        for k, (units, long_name) in SCALARS.items():
+            data[k] = ("time", np.array(self.scalars[k]), {"units": units, "long_name": long_name})
+
+        def stack(rows, m):
+            return np.stack(rows) if rows else np.zeros((n, m, 3))
+
+        np_, nw = len(self.probe_names), len(self.wall_names)
+        data["probe_displacement"] = (("time", "probe", "component"), stack(self.probe_displacement, np_),
+                                      {"units": "m", "long_name": "displacement of the particle nearest the probe"})
+        data["probe_velocity"] = (("time", "probe", "component"), stack(self.probe_velocity, np_),
+                                  {"units": "m s-1", "long_name": "velocity of the particle nearest the probe"})
+        data["wall_force"] = (("time", "wall", "component"), stack(self.wall_force, nw),
+                              {"units": "N", "long_name": "force exerted by the wall on the body"})
+        return xr.Dataset(data, coords=coords)

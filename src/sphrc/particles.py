@@ -1,0 +1,75 @@
+"""Particle data as a struct of arrays, and lattice generation.
+
+Every per-particle field is one contiguous numpy array indexed by particle; the jitted kernels
+take these arrays directly. ``X`` is the reference (t = 0) configuration of the
+total-Lagrangian formulation, ``x`` the current one.
+"""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+@dataclass
+class Particles:
+    """Struct-of-arrays particle state (SI units)."""
+
+    X: np.ndarray  # (N, 3) reference positions, m
+    vol: np.ndarray  # (N,) reference volumes, m^3
+    rho0: np.ndarray  # (N,) reference densities, kg/m^3
+    material: np.ndarray  # (N,) int32 index into the material table
+    spacing: float  # lattice spacing dx, m
+    u: np.ndarray = field(init=False)  # displacements x - X, m
+    x: np.ndarray = field(init=False)  # current positions, m
+    v: np.ndarray = field(init=False)  # velocities, m/s
+    a: np.ndarray = field(init=False)  # accelerations, m/s^2
+    mass: np.ndarray = field(init=False)  # kg
+    stress: np.ndarray = field(init=False)  # (N, 3, 3) Cauchy stress, tension positive, Pa
+    F: np.ndarray = field(init=False)  # (N, 3, 3) deformation gradient
+    L: np.ndarray = field(init=False)  # (N, 3, 3) velocity gradient, 1/s
+    J: np.ndarray = field(init=False)  # (N,) det F
+    P: np.ndarray = field(init=False)  # (N, 3, 3) first Piola-Kirchhoff stress J sigma F^-T, Pa
+    e_int: np.ndarray = field(init=False)  # (N,) internal (stress) work, J
+    f_hg: np.ndarray = field(init=False)  # (N, 3) hourglass-control force, N
+    f_av: np.ndarray = field(init=False)  # (N, 3) artificial-viscosity force, N
+    f_contact: np.ndarray = field(init=False)  # (N, 3) contact force, N
+    bc_mask: np.ndarray = field(init=False)  # (N, 3) bool: velocity component prescribed
+    bc_velocity: np.ndarray = field(init=False)  # (N, 3) prescribed velocity, m/s
+
+    def __post_init__(self):
+        n = self.n
+        self.X = np.ascontiguousarray(self.X, dtype=np.float64)
+        self.u = np.zeros((n, 3))
+        self.x = self.X.copy()
+        self.v = np.zeros((n, 3))
+        self.a = np.zeros((n, 3))
+        self.mass = self.rho0 * self.vol
+        self.stress = np.zeros((n, 3, 3))
+        self.F = np.tile(np.eye(3), (n, 1, 1))
+        self.L = np.zeros((n, 3, 3))
+        self.J = np.ones(n)
+        self.P = np.zeros((n, 3, 3))
+        self.e_int = np.zeros(n)
+        self.f_hg = np.zeros((n, 3))
+        self.f_av = np.zeros((n, 3))
+        self.f_contact = np.zeros((n, 3))
+        self.bc_mask = np.zeros((n, 3), dtype=np.bool_)
+        self.bc_velocity = np.zeros((n, 3))
+
+    @property
+    def n(self):
+        return self.X.shape[0]
+
+
+def box_lattice(lower, upper, spacing):
+    """Cell-centred cubic lattice filling the box [lower, upper] exactly.
+
+    Particles sit at lower + (i + 1/2) dx, so a box face can carry a symmetry plane without a
+    particle lying on it. Each box edge must be a whole number of spacings.
+    """
+    lower = np.asarray(lower, dtype=np.float64)
+    upper = np.asarray(upper, dtype=np.float64)
+    counts = np.rint((upper - lower) / spacing).astype(np.int64)
+    axes = [lower[k] + (np.arange(counts[k]) + 0.5) * spacing for k in range(3)]
+    grid = np.meshgrid(*axes, indexing="ij")
+    return np.stack([g.ravel() for g in grid], axis=1)

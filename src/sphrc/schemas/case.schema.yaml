@@ -1,0 +1,176 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: sphrc case
+description: One SPH run. Units are SI (m, kg, s, Pa) throughout.
+type: object
+additionalProperties: false
+required: [geometry, material, time]
+properties:
+  name:
+    type: string
+    default: case
+    description: Short name of the case, written to the output's attributes.
+  description:
+    type: string
+    default: ""
+    description: Free text describing the case.
+  geometry:
+    type: object
+    description: The body, a box filled with a cubic particle lattice.
+    additionalProperties: false
+    required: [lower, upper, spacing]
+    properties:
+      lower:
+        type: array
+        items: {type: number}
+        minItems: 3
+        maxItems: 3
+        description: Lower corner of the box (x, y, z), m.
+      upper:
+        type: array
+        items: {type: number}
+        minItems: 3
+        maxItems: 3
+        description: Upper corner of the box (x, y, z), m; each edge a whole number of spacings.
+      spacing:
+        type: number
+        exclusiveMinimum: 0
+        description: Particle spacing dx, m.
+  material:
+    type: object
+    description: Material of the body.
+    additionalProperties: false
+    required: [density, youngs_modulus, poisson_ratio]
+    properties:
+      model:
+        type: string
+        enum: [elastic]
+        default: elastic
+        description: Constitutive model.
+      density:
+        type: number
+        exclusiveMinimum: 0
+        description: Mass density rho, kg/m^3.
+      youngs_modulus:
+        type: number
+        exclusiveMinimum: 0
+        description: Young's modulus E, Pa.
+      poisson_ratio:
+        type: number
+        exclusiveMinimum: -1
+        exclusiveMaximum: 0.5
+        description: Poisson ratio nu, -1 < nu < 0.5.
+  symmetry:
+    type: object
+    description: Symmetry planes, each normal to an axis and lying on a face of the box.
+    additionalProperties: false
+    default: {}
+    properties:
+      x: {type: [number, "null"], default: null, description: "Position of the plane x = const, m (null: none)."}
+      y: {type: [number, "null"], default: null, description: "Position of the plane y = const, m (null: none)."}
+      z: {type: [number, "null"], default: null, description: "Position of the plane z = const, m (null: none)."}
+  initial_velocity:
+    type: array
+    items: {type: number}
+    minItems: 3
+    maxItems: 3
+    default: [0.0, 0.0, 0.0]
+    description: Uniform initial velocity of the body (vx, vy, vz), m/s.
+  gravity:
+    type: array
+    items: {type: number}
+    minItems: 3
+    maxItems: 3
+    default: [0.0, 0.0, 0.0]
+    description: Gravitational acceleration (gx, gy, gz), m/s^2.
+  fixed:
+    type: array
+    default: []
+    description: Boxes whose particles move with a prescribed velocity (clamps, supports).
+    items:
+      type: object
+      additionalProperties: false
+      required: [lower, upper]
+      properties:
+        lower: {type: array, items: {type: number}, minItems: 3, maxItems: 3, description: "Lower corner, m."}
+        upper: {type: array, items: {type: number}, minItems: 3, maxItems: 3, description: "Upper corner, m."}
+        velocity:
+          type: array
+          items: {type: number}
+          minItems: 3
+          maxItems: 3
+          default: [0.0, 0.0, 0.0]
+          description: Prescribed velocity of the particles in the box, m/s.
+  walls:
+    type: array
+    default: []
+    description: Rigid planes the body may strike (penalty contact).
+    items:
+      type: object
+      additionalProperties: false
+      required: [point, normal]
+      properties:
+        name: {type: string, default: wall, description: "Name used in the output."}
+        point: {type: array, items: {type: number}, minItems: 3, maxItems: 3, description: "A point on the plane, m."}
+        normal: {type: array, items: {type: number}, minItems: 3, maxItems: 3, description: "Normal pointing towards the body (normalised on use)."}
+  probes:
+    type: object
+    default: {}
+    description: Named points whose nearest particle's displacement and velocity are recorded.
+    additionalProperties:
+      type: array
+      items: {type: number}
+      minItems: 3
+      maxItems: 3
+  solver:
+    type: object
+    default: {}
+    description: Numerical parameters.
+    additionalProperties: false
+    properties:
+      smoothing_length_ratio:
+        type: number
+        default: 1.2
+        minimum: 1.0
+        maximum: 2.0
+        description: h / dx. 1.2 gives a partition of unity within 1e-3 on a cubic lattice (56 neighbours).
+      cfl:
+        type: number
+        default: 0.3
+        exclusiveMinimum: 0
+        maximum: 1.0
+        description: Courant number in dt = CFL min h / (c + |v|).
+      gradient_correction:
+        type: string
+        enum: [quadratic, linear]
+        default: quadratic
+        description: "Gradient weights: quadratic (least-squares fit exact for bending fields, also at free surfaces) or linear (Bonet-Lok kernel-gradient correction)."
+      hourglass_coefficient:
+        type: number
+        default: 0.0
+        minimum: 0
+        description: "Ganzenmueller (2015) hourglass-control coefficient alpha (0: off). Only with gradient_correction: linear, which needs it (about 10); with quadratic weights it is not needed and destabilises the run, so it must be 0."
+      contact_stiffness:
+        type: number
+        default: 1.0
+        exclusiveMinimum: 0
+        description: Penalty factor kappa, contact stiffness k = kappa E dx per particle.
+      artificial_viscosity:
+        type: object
+        default: {}
+        additionalProperties: false
+        description: Monaghan artificial viscosity (Liu & Liu 2003, ch. 4).
+        properties:
+          alpha: {type: number, minimum: 0, default: 1.0, description: "Linear (bulk) coefficient."}
+          beta: {type: number, minimum: 0, default: 2.0, description: "Quadratic (von Neumann-Richtmyer) coefficient."}
+  time:
+    type: object
+    description: Simulated time span and output.
+    additionalProperties: false
+    required: [end]
+    properties:
+      end: {type: number, exclusiveMinimum: 0, description: "End time, s."}
+      output_interval:
+        type: number
+        exclusiveMinimum: 0
+        default: 1.0e-5
+        description: Interval between recorded history samples, s.

@@ -1,0 +1,195 @@
+"""A run: particle data, neighbour relations and the time loop that calls the physics steps.
+
+Time integration is velocity Verlet (kick-drift-kick) with dt = CFL min h / (c + |v|):
+
+    v^(n+1/2) = v^n + dt/2 a^n;   x^(n+1) = x^n + dt v^(n+1/2);
+    F, L from (x^(n+1), v^(n+1/2));  sigma^(n+1) by the Jaumann update;
+    a^(n+1) from the forces;       v^(n+1) = v^(n+1/2) + dt/2 a^(n+1).
+
+The work of every non-stress force is integrated with the trapezoidal rule along the actual
+path, so the energy balance E_kin + E_int - sum(W) = E_kin(0) is a genuine check.
+"""
+
+import time as wallclock
+
+import numpy as np
+from tqdm import tqdm
+
+from . import tlsph
+from .config import load_case
+from .contact import plane_contact
+from .history import History
+from .materials import ElasticConstants
+from .neighbours import build_neighbours, reverse_pairs
+from .particles import Particles, box_lattice
+
+
+class InstabilityError(RuntimeError):
+    """The state became non-finite; the history up to that point is kept on ``history``."""
+
+    def __init__(self, message, step, time, particle, history):
+        super().__init__(message)
+        self.step, self.time, self.particle, self.history = step, time, particle, history
+
+
+def gradient_weights(particles, nl, h, planes, correction):
+    """Per-pair gradient weights G_ij, their sums per particle and the reverse weights G_ji."""
+    p = particles
+    G = np.empty((nl.pairs, 3))
+    Gsum = np.empty((p.n, 3))
+    status = tlsph._gradient_weights(p.X, p.vol, nl.offsets, nl.j, nl.mirror, nl.w0, nl.grad0,
+                                     planes, h, correction == "quadratic", G, Gsum)
+    if (status == 1).any():
+        raise ValueError(f"{int((status == 1).sum())} particles have too few neighbours for a "
+                         "gradient (singular correction): refine geometry.spacing")
+    return G, Gsum, G[reverse_pairs(nl)]
+
+
+class Simulation:
+    """One SPH run built from a validated case (see ``schemas/case.schema.yaml``)."""
+
+    def __init__(self, case):
+        self.case = load_case(case)
+        c = self.case
+        geo, sol = c["geometry"], c["solver"]
+        dx = float(geo["spacing"])
+        X = box_lattice(geo["lower"], geo["upper"], dx)
+        n = X.shape[0]
+        mat = c["material"]
+        self.particles = p = Particles(X, np.full(n, dx ** 3), np.full(n, float(mat["density"])),
+                                       np.zeros(n, dtype=np.int32), dx)
+        self.elastic = ElasticConstants.from_materials([mat], p.material)
+        self.h = sol["smoothing_length_ratio"] * dx
+        self.planes = np.array([np.nan if c["symmetry"][a] is None else c["symmetry"][a] for a in "xyz"])
+        self._planes = np.nan_to_num(self.planes)
+        self.nl = build_neighbours(X, self.h, self.planes)
+        self.G, self.Gsum, self.Grev = gradient_weights(p, self.nl, self.h, self._planes,
+                                                        sol["gradient_correction"])
+        self.gravity = np.array(c["gravity"], dtype=float)
+        p.v[:] = c["initial_velocity"]
+        for box in c["fixed"]:
+            inside = np.all((X >= np.array(box["lower"]) - 1e-12) & (X <= np.array(box["upper"]) + 1e-12), axis=1)
+            p.bc_mask[inside] = True
+            p.bc_velocity[inside] = box["velocity"]
+            p.v[inside] = box["velocity"]
+        self.walls = [(w["name"], np.array(w["point"], float), np.array(w["normal"], float) / np.linalg.norm(w["normal"]))
+                      for w in c["walls"]]
+        self.probe_names = list(c["probes"])
+        self.probe_index = np.array([int(np.argmin(np.linalg.norm(X - np.array(pt), axis=1)))
+                                     for pt in c["probes"].values()], dtype=np.int64)
+        self.time = 0.0
+        self.step_count = 0
+        self.dt = 0.0
+        self.work = dict(hourglass_work=0.0, viscous_work=0.0, contact_work=0.0, gravity_work=0.0)
+        self.wall_force = np.zeros((len(self.walls), 3))
+        self.f_stress = np.zeros((n, 3))
+        self.history = History(self.probe_names, [w[0] for w in self.walls])
+        self._initial_energy = None  # set by start(), once the initial state is final
+
+    def start(self):
+        """Evaluate the initial state; called by the first step() or record().
+
+        Fields such as ``particles.v`` may be edited between construction and start."""
+        self._update_deformation()
+        self._compute_forces()
+        self._initial_energy = self.kinetic_energy()
+
+    # --- physics steps -------------------------------------------------------------------
+    def _update_deformation(self):
+        p, nl = self.particles, self.nl
+        return tlsph._deformation(p.u, p.v, nl.offsets, nl.j, nl.mirror, self.G, p.F, p.L, p.J)
+
+    def _compute_forces(self):
+        p, nl, s, el = self.particles, self.nl, self.case["solver"], self.elastic
+        p.f_contact[:] = 0.0
+        for k, (_, point, normal) in enumerate(self.walls):
+            self.wall_force[k] = plane_contact(p, el.E, point, normal, s["contact_stiffness"])
+        av = s["artificial_viscosity"]
+        tlsph._forces(p.X, p.x, p.v, p.mass, p.vol, p.rho0, p.J, p.F, p.P, el.E, el.c, nl.offsets,
+                      nl.j, nl.mirror, nl.w0, self.Grev, self.Gsum, self._planes, self.h,
+                      s["hourglass_coefficient"], av["alpha"], av["beta"], self.f_stress, p.f_hg, p.f_av)
+        tlsph._accelerate(p.mass, self.f_stress, p.f_hg, p.f_av, p.f_contact, self.gravity, p.a)
+
+    def _power(self):
+        p = self.particles
+        return np.array(tlsph._work_rates(p.v, p.mass, self.gravity, p.f_hg, p.f_av, p.f_contact))
+
+    def step(self):
+        """Advance one time step."""
+        if self._initial_energy is None:
+            self.start()
+        p, el = self.particles, self.elastic
+        dt = tlsph._stable_dt(p.v, el.c, self.h, self.case["solver"]["cfl"])
+        tlsph._kick(p.v, p.a, 0.5 * dt, p.bc_mask, p.bc_velocity)
+        p_old = self._power()
+        tlsph._drift(p.X, p.u, p.x, p.v, dt)
+        self._update_deformation()
+        tlsph._stress_elastic(p.stress, p.L, p.F, p.J, p.vol, el.lam, el.G, dt, p.P, p.e_int)
+        self._compute_forces()
+        dw = 0.5 * dt * (p_old + self._power())
+        for k, key in enumerate(self.work):
+            self.work[key] += dw[k]
+        tlsph._kick(p.v, p.a, 0.5 * dt, p.bc_mask, p.bc_velocity)
+        self.dt = dt
+        self.time += dt
+        self.step_count += 1
+        bad = tlsph._first_nonfinite(p.x, p.v, p.stress)
+        if bad >= 0:
+            raise InstabilityError(
+                f"run became unstable at step {self.step_count}, t = {self.time:.6e} s: particle {bad} "
+                f"(reference position {p.X[bad].tolist()} m) has a non-finite position, velocity or stress",
+                self.step_count, self.time, bad, self.history)
+
+    # --- measurements --------------------------------------------------------------------
+    def kinetic_energy(self):
+        p = self.particles
+        return tlsph._kinetic_energy(p.mass, p.v)
+
+    def energies(self):
+        ek = self.kinetic_energy()
+        eint = float(self.particles.e_int.sum())
+        err = ek + eint - sum(self.work.values()) - self._initial_energy
+        return dict(kinetic_energy=ek, internal_energy=eint, energy_error=err, **self.work)
+
+    def record(self):
+        if self._initial_energy is None:
+            self.start()
+        p, nl = self.particles, self.nl
+        scal = self.energies()
+        scal.update(step=self.step_count, dt=self.dt,
+                    min_pair_distance=tlsph._min_pair_distance(p.x, nl.offsets, nl.j, nl.mirror, self._planes),
+                    max_speed=float(np.sqrt((p.v ** 2).sum(axis=1)).max()),
+                    min_jacobian=float(p.J.min()))
+        idx = self.probe_index
+        self.history.append(self.time, scal, p.x[idx] - p.X[idx], p.v[idx], self.wall_force.copy())
+
+    def run(self, progress=True):
+        """Run to ``time.end``, recording every ``time.output_interval``; returns the History."""
+        t_end = self.case["time"]["end"]
+        interval = self.case["time"]["output_interval"]
+        next_out = self.time
+        bar = tqdm(total=round(t_end * 1e3, 9), unit="ms", disable=not progress, leave=True,
+                   bar_format="{l_bar}{bar}| {n:.4f}/{total:.4f} ms simulated [{elapsed}<{remaining}{postfix}]")
+        t0 = wallclock.perf_counter()
+        last_shown = t0
+        shown = 0.0
+        try:
+            while True:
+                if self.time >= next_out - 1e-12 * t_end:
+                    self.record()
+                    next_out += interval
+                if self.time >= t_end * (1 - 1e-12):
+                    break
+                self.step()
+                now = wallclock.perf_counter()
+                if progress and now - last_shown > 0.5:
+                    bar.set_postfix_str(f"{self.step_count / (now - t0):.0f} steps/s")
+                    bar.update(self.time * 1e3 - shown)
+                    shown = self.time * 1e3
+                    last_shown = now
+        finally:
+            if progress:
+                bar.update(min(self.time, t_end) * 1e3 - shown)
+                bar.close()
+        self.wall_time = wallclock.perf_counter() - t0
+        return self.history
