@@ -6,6 +6,8 @@ raised before any computation starts.
 
 from importlib.resources import files
 
+import re
+
 import jsonschema
 import numpy as np
 import yaml
@@ -13,6 +15,27 @@ import yaml
 
 class ConfigError(ValueError):
     """An invalid configuration value."""
+
+
+class _Loader(yaml.SafeLoader):
+    """Safe YAML loader that reads YAML 1.2 floats such as ``2.0e11`` as numbers (PyYAML's
+    YAML 1.1 resolver would read them as strings)."""
+
+
+_Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"""^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?
+                  |[-+]?(?:[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)
+                  |\.[0-9_]+(?:[eE][-+]?[0-9]+)?
+                  |[-+]?\.(?:inf|Inf|INF)
+                  |\.(?:nan|NaN|NAN))$""", re.X),
+    list("-+0123456789."))
+
+
+def load_yaml(path):
+    """Read a YAML file with the YAML 1.2 float rules."""
+    with open(path) as fh:
+        return yaml.load(fh, Loader=_Loader) or {}
 
 
 def _with_defaults(cls):
@@ -82,8 +105,7 @@ def load_case(path_or_dict):
     if isinstance(path_or_dict, dict):
         case = _copy(path_or_dict)
     else:
-        with open(path_or_dict) as fh:
-            case = yaml.safe_load(fh) or {}
+        case = load_yaml(path_or_dict)
     validate(case, load_schema("case"))
     _check_case(case)
     return case

@@ -17,6 +17,8 @@ SCALARS = {
     "min_pair_distance": ("m", "smallest distance between neighbouring particles"),
     "max_speed": ("m s-1", "largest particle speed"),
     "min_jacobian": ("1", "smallest determinant of the deformation gradient"),
+    "max_principal_stress": ("Pa", "largest principal stress of any particle (tension positive)"),
+    "min_principal_stress": ("Pa", "smallest principal stress of any particle (tension positive)"),
 }
 
 
@@ -31,14 +33,16 @@ class History:
         self.probe_displacement = []
         self.probe_velocity = []
         self.wall_force = []
+        self.wall_impulse = []
 
-    def append(self, time, scalars, probe_displacement, probe_velocity, wall_force):
+    def append(self, time, scalars, probe_displacement, probe_velocity, wall_force, wall_impulse):
         self.time.append(time)
         for k in SCALARS:
             self.scalars[k].append(scalars[k])
         self.probe_displacement.append(np.array(probe_displacement, dtype=float).reshape(-1, 3))
         self.probe_velocity.append(np.array(probe_velocity, dtype=float).reshape(-1, 3))
         self.wall_force.append(np.array(wall_force, dtype=float).reshape(-1, 3))
+        self.wall_impulse.append(np.array(wall_impulse, dtype=float).reshape(-1, 3))
 
     def __len__(self):
         return len(self.time)
@@ -66,4 +70,6 @@ class History:
                                   {"units": "m s-1", "long_name": "velocity of the particle nearest the probe"})
         data["wall_force"] = (("time", "wall", "component"), stack(self.wall_force, nw),
                               {"units": "N", "long_name": "force exerted by the wall on the body"})
+        data["wall_impulse"] = (("time", "wall", "component"), stack(self.wall_impulse, nw),
+                                {"units": "N s", "long_name": "time integral of the wall force since t = 0"})
         return xr.Dataset(data, coords=coords)

@@ -80,8 +80,10 @@ class Simulation:
         self.time = 0.0
         self.step_count = 0
         self.dt = 0.0
+        self._dt0 = None
         self.work = dict(hourglass_work=0.0, viscous_work=0.0, contact_work=0.0, gravity_work=0.0)
         self.wall_force = np.zeros((len(self.walls), 3))
+        self.wall_impulse = np.zeros((len(self.walls), 3))
         self.f_stress = np.zeros((n, 3))
         self.history = History(self.probe_names, [w[0] for w in self.walls])
         self._initial_energy = None  # set by start(), once the initial state is final
@@ -122,10 +124,12 @@ class Simulation:
         dt = tlsph._stable_dt(p.v, el.c, self.h, self.case["solver"]["cfl"])
         tlsph._kick(p.v, p.a, 0.5 * dt, p.bc_mask, p.bc_velocity)
         p_old = self._power()
+        force_old = self.wall_force.copy()
         tlsph._drift(p.X, p.u, p.x, p.v, dt)
-        self._update_deformation()
+        jmin = self._update_deformation()
         tlsph._stress_elastic(p.stress, p.L, p.F, p.J, p.vol, el.lam, el.G, dt, p.P, p.e_int)
         self._compute_forces()
+        self.wall_impulse += 0.5 * dt * (force_old + self.wall_force)
         dw = 0.5 * dt * (p_old + self._power())
         for k, key in enumerate(self.work):
             self.work[key] += dw[k]
@@ -133,12 +137,24 @@ class Simulation:
         self.dt = dt
         self.time += dt
         self.step_count += 1
+        if self._dt0 is None:
+            self._dt0 = dt
         bad = tlsph._first_nonfinite(p.x, p.v, p.stress)
         if bad >= 0:
-            raise InstabilityError(
-                f"run became unstable at step {self.step_count}, t = {self.time:.6e} s: particle {bad} "
-                f"(reference position {p.X[bad].tolist()} m) has a non-finite position, velocity or stress",
-                self.step_count, self.time, bad, self.history)
+            self._unstable(bad, "has a non-finite position, velocity or stress")
+        if not jmin > 0.0:
+            bad = int(np.argmin(p.J))
+            self._unstable(bad, f"is inverted (det F = {p.J[bad]:.3g})")
+        if dt < 1e-3 * self._dt0:
+            bad = int(np.argmax((p.v ** 2).sum(axis=1)))
+            self._unstable(bad, f"moves at {np.linalg.norm(p.v[bad]):.3g} m/s: the time step collapsed "
+                                f"to {dt:.3g} s ({dt / self._dt0:.1e} of the first one)")
+
+    def _unstable(self, particle, what):
+        raise InstabilityError(
+            f"run became unstable at step {self.step_count}, t = {self.time:.6e} s: particle {particle} "
+            f"(reference position {self.particles.X[particle].tolist()} m) {what}",
+            self.step_count, self.time, particle, self.history)
 
     # --- measurements --------------------------------------------------------------------
     def kinetic_energy(self):
@@ -160,8 +176,10 @@ class Simulation:
                     min_pair_distance=tlsph._min_pair_distance(p.x, nl.offsets, nl.j, nl.mirror, self._planes),
                     max_speed=float(np.sqrt((p.v ** 2).sum(axis=1)).max()),
                     min_jacobian=float(p.J.min()))
+        scal["max_principal_stress"], scal["min_principal_stress"] = tlsph._principal_stress_range(p.stress)
         idx = self.probe_index
-        self.history.append(self.time, scal, p.x[idx] - p.X[idx], p.v[idx], self.wall_force.copy())
+        self.history.append(self.time, scal, p.x[idx] - p.X[idx], p.v[idx], self.wall_force.copy(),
+                            self.wall_impulse.copy())
 
     def run(self, progress=True):
         """Run to ``time.end``, recording every ``time.output_interval``; returns the History."""
@@ -189,6 +207,8 @@ class Simulation:
                     last_shown = now
         finally:
             if progress:
+                elapsed = max(wallclock.perf_counter() - t0, 1e-9)
+                bar.set_postfix_str(f"{self.step_count / elapsed:.0f} steps/s", refresh=False)
                 bar.update(min(self.time, t_end) * 1e3 - shown)
                 bar.close()
         self.wall_time = wallclock.perf_counter() - t0

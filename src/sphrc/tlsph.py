@@ -30,7 +30,7 @@ import numpy as np
 from numba import njit, prange
 
 from .kernel import _dwdr
-from .linalg3 import _inv, _matmul
+from .linalg3 import _inv, _matmul, _sym_eigvals
 from .materials import _elastic_jaumann
 from .neighbours import _reflect, _sign
 
@@ -422,3 +422,15 @@ def _kinetic_energy(mass, v):
     for i in prange(mass.shape[0]):
         e += 0.5 * mass[i] * (v[i, 0] ** 2 + v[i, 1] ** 2 + v[i, 2] ** 2)
     return e
+
+
+@njit(cache=True, parallel=True)
+def _principal_stress_range(stress):
+    """Largest and smallest principal stress over all particles, Pa."""
+    hi = -np.inf
+    lo = np.inf
+    for i in prange(stress.shape[0]):
+        e0, _, e2 = _sym_eigvals(stress[i])
+        hi = max(hi, e0)
+        lo = min(lo, e2)
+    return hi, lo

@@ -1,0 +1,70 @@
+"""The command line: netCDF output with CF attributes, progress, errors, instability."""
+
+import numpy as np
+import pytest
+import xarray as xr
+import yaml
+
+from references import STEEL
+from sphrc.cli import main
+
+BAR = {
+    "name": "bar-on-wall",
+    "geometry": {"lower": [0, 0, 0], "upper": [0.02, 0.02, 0.1], "spacing": 0.005},
+    "material": STEEL,
+    "initial_velocity": [0, 0, -5.0],
+    "walls": [{"point": [0, 0, 0], "normal": [0, 0, 1]}],
+    "probes": {"top": [0.01, 0.01, 0.1]},
+    "time": {"end": 4e-5, "output_interval": 2e-6},
+}
+
+
+def write_case(tmp_path, case):
+    f = tmp_path / "case.yaml"
+    f.write_text(yaml.safe_dump(case))
+    return f
+
+
+def test_run_writes_cf_netcdf_and_shows_progress(tmp_path, capsys):
+    out = tmp_path / "out" / "bar.nc"
+    assert main(["run", str(write_case(tmp_path, BAR)), "-o", str(out)]) == 0
+    err = capsys.readouterr().err
+    assert "ms simulated" in err and "steps/s" in err
+    ds = xr.open_dataset(out)
+    for name in list(ds.data_vars) + ["time"]:
+        assert "units" in ds[name].attrs or ds[name].dtype.kind in "OU", name
+        assert "long_name" in ds[name].attrs, name
+    assert ds.attrs["Conventions"].startswith("CF-")
+    assert ds.attrs["status"] == "complete"
+    assert yaml.safe_load(ds.attrs["config"])["name"] == "bar-on-wall"
+    assert ds.attrs["sphrc_version"]
+    assert ds.sizes["time"] == 21
+    assert np.isfinite(ds.kinetic_energy).all()
+    assert not list(out.parent.glob("*.part"))
+
+
+def test_quiet_run_prints_no_progress(tmp_path, capsys):
+    assert main(["run", str(write_case(tmp_path, BAR)), "-o", str(tmp_path / "q.nc"), "-q"]) == 0
+    assert "steps/s" not in capsys.readouterr().err
+
+
+def test_invalid_case_fails_before_computing(tmp_path, capsys):
+    bad = dict(BAR, material=dict(STEEL, poisson_ratio=0.5))
+    out = tmp_path / "bad.nc"
+    assert main(["run", str(write_case(tmp_path, bad)), "-o", str(out)]) == 2
+    assert "'material.poisson_ratio' = 0.5" in capsys.readouterr().err
+    assert not out.exists()
+
+
+def test_unstable_run_stops_and_keeps_history(tmp_path, capsys):
+    # CFL = 1 exceeds the explicit stability limit of the scheme (h = 1.2 dx): the run must
+    # stop with step, time and particle named, and the file written so far must be readable
+    unstable = dict(BAR, solver={"cfl": 1.0}, time={"end": 1e-4, "output_interval": 1e-6})
+    out = tmp_path / "unstable.nc"
+    assert main(["run", str(write_case(tmp_path, unstable)), "-o", str(out), "-q"]) == 3
+    err = capsys.readouterr().err
+    assert "unstable at step" in err and "t = " in err and "particle" in err
+    ds = xr.open_dataset(out)
+    assert ds.attrs["status"].startswith("unstable")
+    assert ds.sizes["time"] >= 1
+    assert np.isfinite(ds.kinetic_energy).all()

@@ -1,0 +1,43 @@
+"""Energy conservation and stability in tension over long elastic vibrations."""
+
+import numpy as np
+import pytest
+
+from conftest import beam_case, excite_first_mode
+from references import STEEL, timoshenko_free_free_frequency
+from sphrc.simulation import Simulation
+
+
+@pytest.fixture(scope="module")
+def long_vibration():
+    # 20 periods of the first free-free mode at 2 m/s peak mid-span speed, n = 4, L/d = 6
+    d, ratio = 0.02, 6
+    T = 1 / timoshenko_free_free_frequency(STEEL["youngs_modulus"], STEEL["poisson_ratio"],
+                                           STEEL["density"], d, d, ratio * d)
+    case, L, speed = beam_case(4, ratio, d, end_periods=20, period=T, speed=2.0, output_per_period=20)
+    sim = Simulation(case)
+    excite_first_mode(sim, L, speed)
+    ds = sim.run(progress=False).to_dataset()
+    return ds, case["geometry"]["spacing"], T
+
+
+def test_energy_conserved_over_ten_periods(long_vibration):
+    # reference: an undamped elastic vibration conserves E_kin + E_int. Tolerance 2 % of the
+    # initial energy (acceptance); the variational force conserves it to O(dt^2).
+    ds, dx, T = long_vibration
+    first10 = ds.sel(time=slice(0, 10 * T))
+    e0 = float(first10.kinetic_energy[0])
+    total = first10.kinetic_energy + first10.internal_energy
+    assert float(np.abs(total - e0).max()) < 0.02 * e0
+    assert float(np.abs(first10.energy_error).max()) < 0.02 * e0
+    # the energy really moves between kinetic and strain energy
+    assert float(first10.internal_energy.max()) > 0.9 * e0
+
+
+def test_no_clumping_in_tension(long_vibration):
+    # acceptance: a beam bent for 20 periods keeps every neighbour distance above 0.5 dx
+    ds, dx, T = long_vibration
+    assert float(ds.time[-1]) >= 20 * T * (1 - 1e-9)
+    # the beam is in real tension: over 100 MPa principal tensile stress
+    assert float(ds.max_principal_stress.max()) > 100e6
+    assert float(ds.min_pair_distance.min()) > 0.5 * dx
