@@ -1,0 +1,31 @@
+# Two entry points, each creating (or reusing) the virtual environment from pyproject.toml:
+#   make study   run the default study through Snakemake
+#   make test    run the test suite
+PYTHON ?= python3
+VENV ?= .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed-stamp
+JOBS ?= 2
+
+.PHONY: study test bench lint clean
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e ".[test]"
+	touch $(STAMP)
+
+study: $(STAMP)
+	$(BIN)/snakemake --profile workflow/profiles/default
+
+test: $(STAMP)
+	$(BIN)/python -m pytest -n $(JOBS) tests
+
+bench: $(STAMP)
+	$(BIN)/python benchmarks/bench_elastic_block.py
+
+lint: $(STAMP)
+	$(BIN)/snakemake --lint
+
+clean:
+	rm -rf results/runs results/cases results/figures logs benchmarks/prepare_case benchmarks/simulate benchmarks/plot_case .snakemake

@@ -1,0 +1,68 @@
+"""Figures of runs, in one style: labelled axes with units, references dashed."""
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import xarray as xr  # noqa: E402
+import yaml  # noqa: E402
+
+from .config import load_case  # noqa: E402
+
+STYLE = {"figure.dpi": 120, "axes.grid": True, "grid.alpha": 0.3, "font.size": 9,
+         "axes.spines.top": False, "axes.spines.right": False}
+
+
+def bar_impact_reference(case):
+    """1-D wave theory for a bar of length L (along the wall normal) hitting a rigid wall:
+    contact force rho c0 A v0 (N) and contact time 2 L / c0 (s)."""
+    lo, hi = np.array(case["geometry"]["lower"]), np.array(case["geometry"]["upper"])
+    normal = np.abs(np.array(case["walls"][0]["normal"], float))
+    axis = int(np.argmax(normal))
+    size = hi - lo
+    area = np.prod(np.delete(size, axis))
+    m = case["material"]
+    c0 = np.sqrt(m["youngs_modulus"] / m["density"])
+    v0 = abs(case["initial_velocity"][axis])
+    return m["density"] * c0 * area * v0, 2 * size[axis] / c0, axis
+
+
+def plot_impact_case(run_files, case_file, png, pdf):
+    """Wall force, probe velocity and energy budget of a bar-on-wall case at every spacing."""
+    case = load_case(case_file)
+    force_ref, t_ref, axis = bar_impact_reference(case)
+    comp = "xyz"[axis]
+    runs = [xr.open_dataset(f) for f in run_files]
+    with plt.rc_context(STYLE):
+        fig, ax = plt.subplots(1, 3, figsize=(11, 3.4), constrained_layout=True)
+        for ds in runs:
+            dx = load_case_attrs(ds)["geometry"]["spacing"]
+            t = ds.time * 1e6
+            label = f"dx = {dx * 1e3:g} mm"
+            ax[0].plot(t, ds.wall_force.isel(wall=0).sel(component=comp) / 1e3, label=label)
+            if ds.sizes["probe"]:
+                ax[1].plot(t, ds.probe_velocity.isel(probe=0).sel(component=comp), label=label)
+        ax[0].axhline(force_ref / 1e3, ls="--", c="k", lw=0.8, label="1-D theory")
+        ax[0].axvline(t_ref * 1e6, ls=":", c="k", lw=0.8, label="2L/c0")
+        ax[0].set(xlabel="time (µs)", ylabel="wall force (kN)", title="Contact force")
+        v0 = case["initial_velocity"][axis]
+        ax[1].axhline(-v0, ls="--", c="k", lw=0.8, label="rebound = impact speed")
+        ax[1].set(xlabel="time (µs)", ylabel=f"velocity v{comp} (m/s)", title="Velocity of the free end")
+        fine = runs[-1]
+        t = fine.time * 1e6
+        for name, label in [("kinetic_energy", "kinetic"), ("internal_energy", "strain"),
+                            ("contact_work", "contact work"), ("energy_error", "balance error")]:
+            ax[2].plot(t, fine[name], label=label)
+        ax[2].set(xlabel="time (µs)", ylabel="energy (J)", title="Energy budget (finest run)")
+        for a in ax:
+            a.legend(fontsize=7)
+        fig.suptitle(case["description"] or case["name"])
+        fig.savefig(png)
+        fig.savefig(pdf)
+        plt.close(fig)
+
+
+def load_case_attrs(ds):
+    """The validated case a run was made from, read back from its global attributes."""
+    return yaml.safe_load(ds.attrs["config"])
