@@ -7,7 +7,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-stamp
 JOBS ?= 2
 
-.PHONY: study test bench lint clean
+.PHONY: study test bench lint clean clean-cache
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -26,6 +26,10 @@ bench: $(STAMP)
 
 lint: $(STAMP)
 	$(BIN)/snakemake --lint
+
+# numba's on-disk cache does not see edits in a callee's module: clear it after editing kernels
+clean-cache:
+	find src -name "*.nbi" -delete -o -name "*.nbc" -delete
 
 clean:
 	rm -rf results/runs results/cases results/figures logs benchmarks/prepare_case benchmarks/simulate benchmarks/plot_case .snakemake

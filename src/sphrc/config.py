@@ -111,6 +111,59 @@ def load_case(path_or_dict):
     return case
 
 
+MATERIAL_KEYS = {
+    "elastic": {"required": ["density", "youngs_modulus", "poisson_ratio"], "defaults": {}},
+    "steel": {"required": ["density", "youngs_modulus", "poisson_ratio", "yield_strength",
+                           "hardening_modulus", "fracture_strain"],
+              "defaults": {"rate_effects": {"yield": True}}},
+    "concrete": {"required": ["compressive_strength"],
+                 "defaults": {"density": 2400.0, "poisson_ratio": 0.2, "fracture_energy": 120.0,
+                              "dp_calibration": "biaxial", "biaxial_strength_ratio": 1.16,
+                              "cap_strain_scale": 1.0,
+                              "rate_effects": {"compression": True, "tension": True}},
+                 "optional": ["youngs_modulus", "tensile_strength"]},
+}
+
+
+def check_material(mat, where="material", spacing=None):
+    """Model-specific required keys, defaults and consistency of one material (in place)."""
+    from .materials import concrete_defaults
+
+    spec = MATERIAL_KEYS[mat["model"]]
+    allowed = {"model", *spec["required"], *spec["defaults"], *spec.get("optional", [])}
+    extra = sorted(set(mat) - allowed)
+    if extra:
+        raise ConfigError(f"config key(s) {extra} in '{where}' are not used by model "
+                          f"'{mat['model']}'; allowed keys: {sorted(allowed)}")
+    missing = [k for k in spec["required"] if k not in mat]
+    if missing:
+        raise ConfigError(f"config section '{where}' (model '{mat['model']}') lacks required "
+                          f"key(s) {missing}")
+    for key, value in spec["defaults"].items():
+        if isinstance(value, dict):
+            mat[key] = {**value, **mat.get(key, {})}
+            unused = sorted(set(mat[key]) - set(value))
+            if unused:
+                raise ConfigError(f"config key(s) {unused} in '{where}.{key}' are not used by "
+                                  f"model '{mat['model']}'; allowed: {sorted(value)}")
+        else:
+            mat.setdefault(key, value)
+    if mat["model"] == "concrete":
+        concrete_defaults(mat)
+        fc, ft = mat["compressive_strength"], mat["tensile_strength"]
+        if ft >= fc:
+            raise ConfigError(f"config key '{where}.tensile_strength' = {ft} is not allowed: must "
+                              f"be below {where}.compressive_strength = {fc}")
+        if spacing is not None:
+            limit = 2 * mat["fracture_energy"] * mat["youngs_modulus"] / ft ** 2
+            if spacing >= limit:
+                raise ConfigError(
+                    f"config key 'geometry.spacing' = {spacing} is not allowed with "
+                    f"{where}.fracture_energy = {mat['fracture_energy']}: the crack band (one "
+                    f"spacing) must be below 2 G_f E / f_t^2 = {limit:.4g} m (else snap-back)")
+    return mat
+
+
 def _check_case(case):
     geo = case["geometry"]
     lower, upper, dx = np.array(geo["lower"]), np.array(geo["upper"]), geo["spacing"]
@@ -123,6 +176,7 @@ def _check_case(case):
         if abs(cells - round(cells)) > 1e-6 * max(cells, 1.0):
             raise ConfigError(f"config key 'geometry.spacing' = {dx} is not allowed: the box edge "
                               f"along {axis} ({size[k]} m) must be a whole number of spacings")
+    check_material(case["material"], spacing=dx)
     for axis, plane in case["symmetry"].items():
         k = "xyz".index(axis)
         if plane is not None and not (np.isclose(plane, lower[k]) or np.isclose(plane, upper[k])):

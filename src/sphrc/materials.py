@@ -1,12 +1,13 @@
-"""Material table and point-wise constitutive updates.
+"""Material table and the point-wise constitutive update the SPH loop calls per particle.
 
-The table turns the validated ``material`` section of a case into per-particle arrays that
-the kernels read. Linear elasticity is the first model; its stress is advanced with the
-Jaumann rate (model-notes section 1):
+Models (``material.model``): ``elastic`` (linear, Jaumann rate), ``steel`` (von Mises,
+see steel.py) and ``concrete`` (Drucker-Prager + plane cap + orthotropic damage, see
+concrete.py). Every model advances its stress with the Jaumann rate
 
-    dsigma/dt = lambda tr(D) I + 2 G D + W sigma - sigma W,
+    dsigma/dt = C : D + W sigma - sigma W,    D = sym(L), W = skew(L),
 
-with D = sym(L) the rate of deformation and W = skew(L) the spin.
+followed by the model's return mapping. The effective strain rate is the largest absolute
+principal value of D (equal to the applied rate in a uniaxial test).
 """
 
 from dataclasses import dataclass
@@ -14,48 +15,104 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-MODELS = {"elastic": 0}
+from .concrete import _concrete_update
+from .linalg3 import _sym_eigvals
+from .state import (CONCRETE, MODEL_CODES, NPARAM, P_ALPHA, P_CAPSCALE, P_CRATE, P_E,
+                    P_EPS_F, P_FC, P_FT, P_FY, P_G, P_GF, P_H, P_HBAND, P_HCAP, P_K, P_KDP,
+                    P_LAM, P_NU, P_RHO, P_SRATE, P_TRATE, S_RATE, S_SEFF, STEEL)
+from .steel import _steel_update
+
+
+def concrete_defaults(mat):
+    """Fill the concrete values derived from f'c (model-notes section 3): f_t = 0.33 sqrt(f'c)
+    MPa, E = 4700 sqrt(f'c) MPa, unless given."""
+    fc_mpa = mat["compressive_strength"] / 1e6
+    mat.setdefault("tensile_strength", 0.33 * np.sqrt(fc_mpa) * 1e6)
+    mat.setdefault("youngs_modulus", 4700.0 * np.sqrt(fc_mpa) * 1e6)
+    return mat
+
+
+def drucker_prager_constants(mat):
+    """(alpha, k) of eq. (8) from the configured calibration (model-notes section 3)."""
+    fc = mat["compressive_strength"]
+    if mat["dp_calibration"] == "tension":
+        ft = mat["tensile_strength"]
+        return 3 * (fc - ft) / (fc + ft), 2 * fc * ft / (fc + ft)
+    fbc = mat["biaxial_strength_ratio"] * fc
+    alpha = 3 * (fbc - fc) / (2 * fbc - fc)
+    return alpha, fc * (1 - alpha / 3)
+
+
+def parameter_row(mat, spacing):
+    """The table row of one validated material dict; ``spacing`` is the crack band width."""
+    row = np.zeros(NPARAM)
+    E, nu = mat["youngs_modulus"], mat["poisson_ratio"]
+    row[P_E], row[P_NU], row[P_RHO] = E, nu, mat["density"]
+    row[P_G] = E / (2 * (1 + nu))
+    row[P_LAM] = E * nu / ((1 + nu) * (1 - 2 * nu))
+    row[P_K] = E / (3 * (1 - 2 * nu))
+    if mat["model"] == "steel":
+        row[P_FY] = mat["yield_strength"]
+        row[P_H] = mat["hardening_modulus"]
+        row[P_EPS_F] = mat["fracture_strain"]
+        row[P_SRATE] = float(mat["rate_effects"])
+    elif mat["model"] == "concrete":
+        row[P_FC], row[P_FT] = mat["compressive_strength"], mat["tensile_strength"]
+        row[P_ALPHA], row[P_KDP] = drucker_prager_constants(mat)
+        row[P_HCAP] = 2.5 * mat["compressive_strength"]
+        row[P_CAPSCALE] = mat["cap_strain_scale"]
+        row[P_GF] = mat["fracture_energy"]
+        row[P_CRATE] = float(mat["rate_effects"]["compression"])
+        row[P_TRATE] = float(mat["rate_effects"]["tension"])
+        row[P_HBAND] = spacing
+    return row
 
 
 @dataclass
-class ElasticConstants:
-    """Per-particle elastic constants derived from E, nu, rho."""
+class MaterialTable:
+    """Per-material model codes and parameter rows, and per-particle elastic constants."""
 
-    lam: np.ndarray  # Lame's first parameter, Pa
-    G: np.ndarray  # shear modulus, Pa
-    E: np.ndarray  # Young's modulus, Pa
-    c: np.ndarray  # P-wave speed sqrt((K + 4G/3) / rho), m/s
+    model: np.ndarray  # (nmat,) int64 model codes
+    params: np.ndarray  # (nmat, NPARAM)
+    E: np.ndarray  # (N,) Young's modulus per particle, Pa
+    c: np.ndarray  # (N,) P-wave speed sqrt((K + 4G/3) / rho) per particle, m/s
 
     @classmethod
-    def from_materials(cls, materials, index):
-        """``materials`` is a list of validated material dicts, ``index`` (N,) picks one per particle."""
-        E = np.array([m["youngs_modulus"] for m in materials])
-        nu = np.array([m["poisson_ratio"] for m in materials])
-        rho = np.array([m["density"] for m in materials])
-        G = E / (2.0 * (1.0 + nu))
-        lam = E * nu / ((1.0 + nu) * (1.0 - 2.0 * nu))
-        c = np.sqrt((lam + 2.0 * G) / rho)
-        return cls(lam[index], G[index], E[index], c[index])
+    def build(cls, materials, index, spacing):
+        """``materials``: validated material dicts; ``index`` (N,) picks one per particle."""
+        params = np.array([parameter_row(m, spacing) for m in materials])
+        model = np.array([MODEL_CODES[m["model"]] for m in materials], dtype=np.int64)
+        c = np.sqrt((params[:, P_K] + 4.0 / 3.0 * params[:, P_G]) / params[:, P_RHO])
+        return cls(model, params, params[index, P_E], c[index])
 
 
-def bar_wave_speed(material):
-    """Slender-bar wave speed sqrt(E / rho), m/s."""
-    return float(np.sqrt(material["youngs_modulus"] / material["density"]))
-
-
-@njit(cache=True, inline="always")
-def _elastic_jaumann(sig, L, lam, G, dt, out):
-    """out = sigma + dt * (lambda tr(D) I + 2 G D + W sigma - sigma W)."""
-    trd = L[0, 0] + L[1, 1] + L[2, 2]
+@njit(cache=True)
+def _update_stress(model, prm, st, sig, L, dt, out):
+    """out = sigma after one step of the particle's model; ``st`` (its state row) updated."""
+    D = np.empty((3, 3))
+    Wsp = np.empty((3, 3))
     for a in range(3):
         for b in range(3):
-            d = 0.5 * (L[a, b] + L[b, a])
-            rot = 0.0
-            for k in range(3):
-                wak = 0.5 * (L[a, k] - L[k, a])
-                wkb = 0.5 * (L[k, b] - L[b, k])
-                rot += wak * sig[k, b] - sig[a, k] * wkb
-            rate = 2.0 * G * d + rot
-            if a == b:
-                rate += lam * trd
-            out[a, b] = sig[a, b] + dt * rate
+            D[a, b] = 0.5 * (L[a, b] + L[b, a])
+            Wsp[a, b] = 0.5 * (L[a, b] - L[b, a])
+    e0, _, e2 = _sym_eigvals(D)
+    rate = max(abs(e0), abs(e2))
+    st[S_RATE] = rate
+    if model == STEEL:
+        _steel_update(prm, st, sig, D, Wsp, rate, dt, out)
+    elif model == CONCRETE:
+        _concrete_update(prm, st, sig, D, Wsp, rate, dt, out)
+    else:
+        trd = D[0, 0] + D[1, 1] + D[2, 2]
+        for a in range(3):
+            for b in range(3):
+                rot = 0.0
+                for c in range(3):
+                    rot += Wsp[a, c] * sig[c, b] - sig[a, c] * Wsp[c, b]
+                out[a, b] = sig[a, b] + dt * (2.0 * prm[P_G] * D[a, b] + rot)
+            out[a, a] += dt * prm[P_LAM] * trd
+    if model != CONCRETE:
+        for a in range(3):
+            for b in range(3):
+                st[S_SEFF + 3 * a + b] = out[a, b]
+

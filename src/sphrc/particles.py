@@ -9,6 +9,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .state import NSTATE, S_FRAME
+
 
 @dataclass
 class Particles:
@@ -29,6 +31,7 @@ class Particles:
     L: np.ndarray = field(init=False)  # (N, 3, 3) velocity gradient, 1/s
     J: np.ndarray = field(init=False)  # (N,) det F
     P: np.ndarray = field(init=False)  # (N, 3, 3) first Piola-Kirchhoff stress J sigma F^-T, Pa
+    state: np.ndarray = field(init=False)  # (N, NSTATE) material state rows, see state.py
     e_int: np.ndarray = field(init=False)  # (N,) internal (stress) work, J
     f_hg: np.ndarray = field(init=False)  # (N, 3) hourglass-control force, N
     f_av: np.ndarray = field(init=False)  # (N, 3) artificial-viscosity force, N
@@ -49,6 +52,8 @@ class Particles:
         self.L = np.zeros((n, 3, 3))
         self.J = np.ones(n)
         self.P = np.zeros((n, 3, 3))
+        self.state = np.zeros((n, NSTATE))
+        self.state[:, S_FRAME:S_FRAME + 9] = np.eye(3).ravel()
         self.e_int = np.zeros(n)
         self.f_hg = np.zeros((n, 3))
         self.f_av = np.zeros((n, 3))

@@ -19,7 +19,7 @@ from . import tlsph
 from .config import load_case
 from .contact import plane_contact
 from .history import History
-from .materials import ElasticConstants
+from .materials import MaterialTable
 from .neighbours import build_neighbours, reverse_pairs
 from .particles import Particles, box_lattice
 
@@ -58,7 +58,7 @@ class Simulation:
         mat = c["material"]
         self.particles = p = Particles(X, np.full(n, dx ** 3), np.full(n, float(mat["density"])),
                                        np.zeros(n, dtype=np.int32), dx)
-        self.elastic = ElasticConstants.from_materials([mat], p.material)
+        self.materials = MaterialTable.build([mat], p.material, dx)
         self.h = sol["smoothing_length_ratio"] * dx
         self.planes = np.array([np.nan if c["symmetry"][a] is None else c["symmetry"][a] for a in "xyz"])
         self._planes = np.nan_to_num(self.planes)
@@ -102,7 +102,7 @@ class Simulation:
         return tlsph._deformation(p.u, p.v, nl.offsets, nl.j, nl.mirror, self.G, p.F, p.L, p.J)
 
     def _compute_forces(self):
-        p, nl, s, el = self.particles, self.nl, self.case["solver"], self.elastic
+        p, nl, s, el = self.particles, self.nl, self.case["solver"], self.materials
         p.f_contact[:] = 0.0
         for k, (_, point, normal) in enumerate(self.walls):
             self.wall_force[k] = plane_contact(p, el.E, point, normal, s["contact_stiffness"])
@@ -120,14 +120,15 @@ class Simulation:
         """Advance one time step."""
         if self._initial_energy is None:
             self.start()
-        p, el = self.particles, self.elastic
+        p, el = self.particles, self.materials
         dt = tlsph._stable_dt(p.v, el.c, self.h, self.case["solver"]["cfl"])
         tlsph._kick(p.v, p.a, 0.5 * dt, p.bc_mask, p.bc_velocity)
         p_old = self._power()
         force_old = self.wall_force.copy()
         tlsph._drift(p.X, p.u, p.x, p.v, dt)
         jmin = self._update_deformation()
-        tlsph._stress_elastic(p.stress, p.L, p.F, p.J, p.vol, el.lam, el.G, dt, p.P, p.e_int)
+        tlsph._stress_update(p.stress, p.L, p.F, p.J, p.vol, p.material, el.model, el.params, p.state,
+                             dt, p.P, p.e_int)
         self._compute_forces()
         self.wall_impulse += 0.5 * dt * (force_old + self.wall_force)
         dw = 0.5 * dt * (p_old + self._power())

@@ -31,7 +31,7 @@ from numba import njit, prange
 
 from .kernel import _dwdr
 from .linalg3 import _inv, _matmul, _sym_eigvals
-from .materials import _elastic_jaumann
+from .materials import _update_stress
 from .neighbours import _reflect, _sign
 
 # IEEE-safe fast-math: reassociation and contraction, but NaN/Inf still propagate so that an
@@ -225,13 +225,14 @@ def _deformation(u, v, offsets, nbr, mirror, G, F, L, J):
 
 
 @njit(cache=True, parallel=True)
-def _stress_elastic(stress, L, F, J, vol, lam, G, dt, P, e_int):
-    """Jaumann update of the Cauchy stress, P = J sigma F^-T, and the stress work e_int."""
+def _stress_update(stress, L, F, J, vol, material, model, params, state, dt, P, e_int):
+    """Constitutive update of every particle, P = J sigma F^-T, and the stress work e_int."""
     n = stress.shape[0]
     for i in prange(n):
+        m = material[i]
         new = np.empty((3, 3))
         Finv = np.empty((3, 3))
-        _elastic_jaumann(stress[i], L[i], lam[i], G[i], dt, new)
+        _update_stress(model[m], params[m], state[i], stress[i], L[i], dt, new)
         # stress power J sigma : D with the mid-step stress
         w = 0.0
         for a in range(3):

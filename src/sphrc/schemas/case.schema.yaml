@@ -37,28 +37,71 @@ properties:
         description: Particle spacing dx, m.
   material:
     type: object
-    description: Material of the body.
+    description: Material of the body. Keys not used by the chosen model are rejected.
     additionalProperties: false
-    required: [density, youngs_modulus, poisson_ratio]
     properties:
       model:
         type: string
-        enum: [elastic]
+        enum: [elastic, steel, concrete]
         default: elastic
-        description: Constitutive model.
+        description: "Constitutive model: elastic, steel (von Mises, linear hardening) or concrete (Drucker-Prager + plane cap + orthotropic damage)."
       density:
         type: number
         exclusiveMinimum: 0
-        description: Mass density rho, kg/m^3.
+        description: Mass density rho, kg/m^3 (concrete default 2400).
       youngs_modulus:
         type: number
         exclusiveMinimum: 0
-        description: Young's modulus E, Pa.
+        description: Young's modulus E, Pa (concrete default 4700 sqrt(f'c / MPa) MPa).
       poisson_ratio:
         type: number
         exclusiveMinimum: -1
         exclusiveMaximum: 0.5
-        description: Poisson ratio nu, -1 < nu < 0.5.
+        description: Poisson ratio nu, -1 < nu < 0.5 (concrete default 0.2).
+      yield_strength:
+        type: number
+        exclusiveMinimum: 0
+        description: "Steel: static yield strength f_y, Pa."
+      hardening_modulus:
+        type: number
+        minimum: 0
+        description: "Steel: linear isotropic hardening modulus H (d sigma_y / d eps_p), Pa."
+      fracture_strain:
+        type: number
+        exclusiveMinimum: 0
+        description: "Steel: equivalent plastic strain at which the steel stops carrying stress."
+      compressive_strength:
+        type: number
+        exclusiveMinimum: 0
+        description: "Concrete: uniaxial compressive strength f'c, Pa."
+      tensile_strength:
+        type: number
+        exclusiveMinimum: 0
+        description: "Concrete: uniaxial tensile strength f_t, Pa (default 0.33 sqrt(f'c / MPa) MPa); must be below f'c."
+      fracture_energy:
+        type: number
+        exclusiveMinimum: 0
+        description: "Concrete: fracture energy G_f, N/m (default 120); sets the crack-band softening."
+      dp_calibration:
+        type: string
+        enum: [biaxial, tension]
+        description: "Concrete: Drucker-Prager alpha, k from f'c and the biaxial strength (biaxial, default; tension then by the damage cut-off) or from f'c and f_t (tension)."
+      biaxial_strength_ratio:
+        type: number
+        exclusiveMinimum: 1
+        description: "Concrete: equibiaxial compressive strength / f'c for the biaxial calibration (default 1.16)."
+      cap_strain_scale:
+        type: number
+        exclusiveMinimum: 0
+        description: "Concrete: scale c on ev_p in the cap hardening h' / (1 + exp(c ev_p)) (default 1, as printed)."
+      rate_effects:
+        type: object
+        additionalProperties: false
+        description: Strain-rate dynamic increase factors (paper eqs. 14-16), each on by default.
+        properties:
+          compression: {type: boolean, description: "Concrete: CDIF (eq. 14) on f'c and the cap."}
+          tension: {type: boolean, description: "Concrete: TDIF (eq. 15) on f_t."}
+          yield: {type: boolean, description: "Steel: SDIF (eq. 16, Malvar & Crawford) on f_y."}
   symmetry:
     type: object
     description: Symmetry planes, each normal to an axis and lying on a face of the box.

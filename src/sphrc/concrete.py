@@ -1,0 +1,220 @@
+"""Concrete: Drucker-Prager with a plane cap and orthotropic tensile damage (paper section 3).
+
+Plasticity acts on the effective (undamaged) stress sigma_eff (model-notes section 3):
+
+    f_DP = q + alpha I1 / 3 - k,    q = sqrt(3/2 s:s)                     (eq. 8)
+    f_PC = -I1 - I1h(ev_p),         I1h = h' / (1 + exp(c ev_p)), h' = 2.5 f'c   (eqs. 9-10)
+
+(c: ``cap_strain_scale``, 1 as printed), both associative. Tension belongs to the damage
+cut-off below, so DP acts on compression-side states (trial I1 < 0); otherwise it would cap
+the effective stress of an open crack and spoil the fracture energy. The returns are a radial return on DP with
+dlambda = f_trial / (3G + K alpha^2), a purely volumetric return on the cap (the scalar
+consistency equation solved by safeguarded Newton, its slope being eq. (11)'s hardening
+term), and at their corner the cap's I1 with q on DP. Strengths scale with CDIF (k, h') and
+TDIF (f_t) at the particle's effective strain rate.
+
+Tension (eqs. 12-13): when the largest principal effective stress first exceeds f_t, the
+principal frame is fixed as the crack frame (it co-rotates with the material spin). Along
+each crack normal n_a the equivalent strain e_a = n_a . sigma_eff . n_a / E drives a damage
+d_a in [0, 1] that never decreases:
+
+    d = 1 - e_cr (e_u - kappa) / (kappa (e_u - e_cr)),   e_cr = f_t / E,  e_u = 2 G_f / (f_t h)
+
+i.e. linear softening from f_t to zero over a crack band h = particle spacing, so that the
+energy dissipated per unit crack area is G_f at any resolution. In the crack frame
+sigma_ab = phi_a phi_b sigma_eff_ab with phi_a = sqrt(1 - d_a) (phi_a = 1 for a normal stress
+that is compressive: cracks close).
+"""
+
+import numpy as np
+from numba import njit
+
+from .dif import _cdif, _tdif
+from .linalg3 import _sym_eig
+from .state import (P_ALPHA, P_CAPSCALE, P_CRATE, P_E, P_FC, P_FT, P_G, P_GF, P_HBAND, P_HCAP,
+                    P_K, P_KDP, P_LAM, P_TRATE, S_CRACKED, S_DAMAGE, S_DIF_C, S_DIF_T, S_EPSP,
+                    S_EVP, S_FRAME, S_KAPPA, S_SEFF, S_WD, S_WP)
+
+
+@njit(cache=True, inline="always")
+def _cap_i1h(hcap, scale, ev):
+    return hcap / (1.0 + np.exp(scale * ev))
+
+
+@njit(cache=True)
+def _cap_solve(i1_tr, ev_n, K, hcap, scale):
+    """Volumetric plastic strain increment dev <= 0 with -(I1_tr - 3K dev) = I1h(ev_n + dev)."""
+    lo = -(-i1_tr) / (3.0 * K) - 1.0  # g(lo) < 0: 3K dev alone outweighs -I1_tr
+    hi = 0.0
+    dev = 0.0
+    for _ in range(100):
+        e = np.exp(scale * (ev_n + dev))
+        g = -i1_tr + 3.0 * K * dev - hcap / (1.0 + e)
+        if abs(g) < 1e-12 * hcap:
+            break
+        if g > 0.0:
+            hi = dev
+        else:
+            lo = dev
+        dg = 3.0 * K + hcap * scale * e / (1.0 + e) ** 2
+        step = dev - g / dg
+        dev = step if lo < step < hi else 0.5 * (lo + hi)
+    return dev
+
+
+@njit(cache=True)
+def _return_map(s_tr, i1_tr, ev_n, G, K, alpha, k, hcap, scale, out):
+    """Associative return of the trial stress onto DP / cap / corner; returns the surface hit
+    (0 elastic, 1 DP, 2 cap, 3 corner, 4 apex); DP only for trial I1 < 0. ``s_tr`` deviator, ``out`` full stress."""
+    q_tr = np.sqrt(1.5 * (s_tr * s_tr).sum())
+    f_dp = q_tr + alpha * i1_tr / 3.0 - k
+    f_cap = -i1_tr - _cap_i1h(hcap, scale, ev_n)
+    q = q_tr
+    i1 = i1_tr
+    surface = 0
+    if f_dp > 0.0 and i1_tr < 0.0:
+        dl = f_dp / (3.0 * G + K * alpha * alpha)
+        if q_tr - 3.0 * G * dl >= 0.0:
+            q = q_tr - 3.0 * G * dl
+            i1 = i1_tr - 3.0 * K * alpha * dl
+            surface = 1
+        else:  # beyond the apex: hydrostatic return to I1 = 3k / alpha
+            q = 0.0
+            i1 = 3.0 * k / alpha
+            surface = 4
+        ev = ev_n + (i1_tr - i1) / (3.0 * K)
+        if -i1 > _cap_i1h(hcap, scale, ev):
+            f_cap = 1.0  # the DP return crossed the cap: corner
+    if f_cap > 0.0:
+        dev = _cap_solve(i1_tr, ev_n, K, hcap, scale)
+        i1 = i1_tr - 3.0 * K * dev
+        q = q_tr
+        surface = 2
+        if q + alpha * i1 / 3.0 - k > 0.0:
+            q = max(k - alpha * i1 / 3.0, 0.0)
+            surface = 3
+    ratio = q / q_tr if q_tr > 0.0 else 0.0
+    for a in range(3):
+        for b in range(3):
+            out[a, b] = ratio * s_tr[a, b]
+        out[a, a] += i1 / 3.0
+    return surface
+
+
+@njit(cache=True, inline="always")
+def _softening_damage(kappa, e_cr, e_u):
+    if kappa <= e_cr:
+        return 0.0
+    if kappa >= e_u:
+        return 1.0
+    return 1.0 - e_cr * (e_u - kappa) / (kappa * (e_u - e_cr))
+
+
+@njit(cache=True)
+def _concrete_update(prm, st, sig, D, Wsp, rate, dt, out):
+    """One step of the concrete model: ``st`` is the particle's state row (updated in place),
+    ``sig`` the current (damaged) stress, D / Wsp the rate of deformation and spin."""
+    E, G, K, lam = prm[P_E], prm[P_G], prm[P_K], prm[P_LAM]
+    fcu = prm[P_FC] / 1e6
+    cdif = _cdif(rate, fcu) if prm[P_CRATE] > 0 else 1.0
+    tdif = _tdif(rate, fcu) if prm[P_TRATE] > 0 else 1.0
+    st[S_DIF_C] = cdif
+    st[S_DIF_T] = tdif
+    k = prm[P_KDP] * cdif
+    hcap = prm[P_HCAP] * cdif
+    ft = prm[P_FT] * tdif
+    # elastic trial of the effective stress with the Jaumann rate
+    seff = st[S_SEFF:S_SEFF + 9].reshape((3, 3))
+    trd = D[0, 0] + D[1, 1] + D[2, 2]
+    tr = np.empty((3, 3))
+    for a in range(3):
+        for b in range(3):
+            rot = 0.0
+            for c in range(3):
+                rot += Wsp[a, c] * seff[c, b] - seff[a, c] * Wsp[c, b]
+            tr[a, b] = seff[a, b] + dt * (2.0 * G * D[a, b] + rot)
+        tr[a, a] += dt * lam * trd
+    i1_tr = tr[0, 0] + tr[1, 1] + tr[2, 2]
+    s_tr = tr.copy()
+    for a in range(3):
+        s_tr[a, a] -= i1_tr / 3.0
+    new = np.empty((3, 3))
+    _return_map(s_tr, i1_tr, st[S_EVP], G, K, prm[P_ALPHA], k, hcap, prm[P_CAPSCALE], new)
+    # plastic strain increment C^-1 : (trial - new), plastic work with the returned stress
+    i1 = new[0, 0] + new[1, 1] + new[2, 2]
+    dev = (i1_tr - i1) / (3.0 * K)
+    wp = 0.0
+    for a in range(3):
+        for b in range(3):
+            d = (tr[a, b] - new[a, b]) / (2.0 * G)
+            if a == b:
+                d = (tr[a, b] - i1_tr / 3.0 - new[a, b] + i1 / 3.0) / (2.0 * G) + dev / 3.0
+            st[S_EPSP + 3 * a + b] += d
+            wp += new[a, b] * d
+    st[S_EVP] += dev
+    st[S_WP] += wp
+    for a in range(3):
+        for b in range(3):
+            seff[a, b] = new[a, b]
+    # tension: crack initiation, frame co-rotation, damage growth and degradation
+    Q = st[S_FRAME:S_FRAME + 9].reshape((3, 3))
+    if st[S_CRACKED] == 0.0:
+        vals = np.empty(3)
+        _sym_eig(new, vals, Q)
+        if vals[0] > ft:
+            st[S_CRACKED] = 1.0
+    else:
+        for r in range(3):  # n <- n + dt W n, then re-orthonormalise (Gram-Schmidt)
+            n0 = Q[r, 0] + dt * (Wsp[0, 0] * Q[r, 0] + Wsp[0, 1] * Q[r, 1] + Wsp[0, 2] * Q[r, 2])
+            n1 = Q[r, 1] + dt * (Wsp[1, 0] * Q[r, 0] + Wsp[1, 1] * Q[r, 1] + Wsp[1, 2] * Q[r, 2])
+            n2 = Q[r, 2] + dt * (Wsp[2, 0] * Q[r, 0] + Wsp[2, 1] * Q[r, 1] + Wsp[2, 2] * Q[r, 2])
+            Q[r, 0], Q[r, 1], Q[r, 2] = n0, n1, n2
+        for r in range(3):
+            for p in range(r):
+                dot = Q[r, 0] * Q[p, 0] + Q[r, 1] * Q[p, 1] + Q[r, 2] * Q[p, 2]
+                for c in range(3):
+                    Q[r, c] -= dot * Q[p, c]
+            nrm = np.sqrt(Q[r, 0] ** 2 + Q[r, 1] ** 2 + Q[r, 2] ** 2)
+            for c in range(3):
+                Q[r, c] /= nrm
+    if st[S_CRACKED] == 0.0:
+        for a in range(3):
+            for b in range(3):
+                out[a, b] = new[a, b]
+        return
+    # effective stress in the crack frame
+    loc = np.empty((3, 3))
+    for a in range(3):
+        for b in range(3):
+            s = 0.0
+            for c in range(3):
+                for e in range(3):
+                    s += Q[a, c] * new[c, e] * Q[b, e]
+            loc[a, b] = s
+    e_cr = ft / E
+    e_u = max(2.0 * prm[P_GF] / (ft * prm[P_HBAND]), 1.0000001 * e_cr)
+    phi = np.empty(3)
+    wd = 0.0
+    for a in range(3):
+        e_a = loc[a, a] / E
+        if e_a > st[S_KAPPA + a]:
+            st[S_KAPPA + a] = e_a
+        d_new = max(_softening_damage(st[S_KAPPA + a], e_cr, e_u), st[S_DAMAGE + a])
+        if e_a > 0.0:
+            wd += 0.5 * E * e_a * e_a * (d_new - st[S_DAMAGE + a])
+        st[S_DAMAGE + a] = d_new
+        phi[a] = np.sqrt(1.0 - d_new)
+    st[S_WD] += wd
+    for a in range(3):
+        for b in range(3):
+            if a != b:
+                loc[a, b] *= phi[a] * phi[b]
+            elif loc[a, a] > 0.0:  # an open crack carries (1 - d) of the normal stress
+                loc[a, a] *= phi[a] * phi[a]
+    for a in range(3):  # back to the global frame: Q^T loc Q
+        for b in range(3):
+            s = 0.0
+            for c in range(3):
+                for e in range(3):
+                    s += Q[c, a] * loc[c, e] * Q[e, b]
+            out[a, b] = s

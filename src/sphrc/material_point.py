@@ -1,0 +1,139 @@
+"""Material-point driver: one point of a material through a prescribed strain / stress path.
+
+It calls the same point-wise update as the SPH loop (materials._update_stress). A path is a
+list of segments; in each, the velocity gradient L is prescribed except for the components
+listed as ``stress_free``, whose strain rates are found at every step (elastic-compliance
+fixed-point iteration) so that those stress components stay zero (e.g. uniaxial stress).
+"""
+
+import copy
+
+import numpy as np
+import xarray as xr
+
+from .config import check_material, load_schema, validate
+from .materials import MaterialTable, _update_stress
+from .state import (NSTATE, S_DAMAGE, S_DIF_C, S_DIF_T, S_EPSP, S_EQPS, S_EVP, S_FRAME, S_RATE,
+                    S_WD, S_WP)
+
+AXES = {"xx": (0, 0), "yy": (1, 1), "zz": (2, 2), "xy": (0, 1), "xz": (0, 2), "yz": (1, 2)}
+
+
+def uniaxial(rate, strain, steps, axis="xx"):
+    """Segment: uniaxial stress along ``axis`` to total strain ``strain`` at |rate| (1/s)."""
+    a = AXES[axis][0]
+    L = np.zeros((3, 3))
+    L[a, a] = np.sign(strain) * abs(rate)
+    free = [k for k in ("xx", "yy", "zz") if k != axis]
+    return {"L": L, "duration": abs(strain / rate), "steps": steps, "stress_free": free}
+
+
+def hydrostatic(rate, volumetric_strain, steps):
+    """Segment: equal normal strain rates, trace(eps) reaching ``volumetric_strain``."""
+    L = np.eye(3) * np.sign(volumetric_strain) * abs(rate) / 3.0
+    return {"L": L, "duration": abs(volumetric_strain / rate), "steps": steps, "stress_free": []}
+
+
+def drive(material, segments, spacing=0.01, state=None, stress=None):
+    """Drive a validated (or raw) material dict through ``segments``; returns a Dataset of the
+    stress, strain, plastic strain, damage and DIF histories. ``spacing`` is the crack band."""
+    mat = check_material(_validated_material(material), spacing=spacing)
+    table = MaterialTable.build([mat], np.zeros(1, dtype=np.int64), spacing)
+    model, prm = int(table.model[0]), table.params[0]
+    st = np.zeros(NSTATE) if state is None else state.copy()
+    if state is None:
+        st[S_FRAME:S_FRAME + 9] = np.eye(3).ravel()
+    sig = np.zeros((3, 3)) if stress is None else stress.copy()
+    eps = np.zeros((3, 3))
+    E, nu = mat["youngs_modulus"], mat["poisson_ratio"]
+    rows = [_sample(0.0, sig, eps, st)]
+    t = 0.0
+    for seg in segments:
+        dt = seg["duration"] / seg["steps"]
+        free = [AXES[k] for k in seg.get("stress_free", [])]
+        L = np.array(seg["L"], dtype=float)
+        for _ in range(seg["steps"]):
+            new, st_new, L = _solve_step(model, prm, st, sig, L, free, dt, E, nu)
+            sig, st = new, st_new
+            D = 0.5 * (L + L.T)
+            Wsp = 0.5 * (L - L.T)
+            eps = eps + dt * (D + Wsp @ eps - eps @ Wsp)
+            t += dt
+            rows.append(_sample(t, sig, eps, st))
+    return _dataset(rows, mat)
+
+
+def _validated_material(material):
+    case = {"geometry": {"lower": [0, 0, 0], "upper": [1, 1, 1], "spacing": 1.0},
+            "material": copy.deepcopy(material), "time": {"end": 1.0}}
+    validate(case, load_schema("case"))
+    return case["material"]
+
+
+def _solve_step(model, prm, st, sig, L, free, dt, E, nu):
+    """One step; the ``free`` strain-rate components are iterated until their stress is zero."""
+    L = L.copy()
+    out = np.empty((3, 3))
+    for _ in range(60):
+        trial = st.copy()
+        _update_stress(model, prm, trial, sig, L, dt, out)
+        if not free:
+            break
+        residual = np.array([out[a, b] for a, b in free])
+        scale = max(np.abs(out).max(), 1.0)
+        if np.abs(residual).max() <= 1e-9 * scale:
+            break
+        # Newton-like correction with the elastic stiffness of the free components
+        dD = np.linalg.solve(_elastic_block(free, E, nu), -residual) / dt
+        for (a, b), d in zip(free, dD):
+            L[a, b] += d
+            if a != b:
+                L[b, a] += d  # symmetric: the spin is unchanged
+    else:
+        raise RuntimeError("material point: stress-free components did not converge")
+    return out.copy(), trial, L
+
+
+def _elastic_block(free, E, nu):
+    """d sigma_f / d D_f of isotropic elasticity for the free components (times dt)."""
+    G = E / (2 * (1 + nu))
+    lam = E * nu / ((1 + nu) * (1 - 2 * nu))
+    C = np.zeros((len(free), len(free)))
+    for r, (a, b) in enumerate(free):
+        for c, (p, q) in enumerate(free):
+            if a == b and p == q:
+                C[r, c] = lam + (2 * G if a == p else 0.0)
+            elif r == c:
+                C[r, c] = 4 * G  # both L_ab and L_ba change: D_ab changes by d
+    return C
+
+
+def _sample(t, sig, eps, st):
+    return (t, sig.copy(), eps.copy(), st[S_EPSP:S_EPSP + 9].reshape(3, 3).copy(), st[S_EVP],
+            st[S_EQPS], st[S_DAMAGE:S_DAMAGE + 3].copy(), st[S_DIF_C], st[S_DIF_T], st[S_RATE],
+            st[S_WP], st[S_WD])
+
+
+def _dataset(rows, mat):
+    cols = list(zip(*rows))
+    t = np.array(cols[0])
+    tens = ("time", "i", "j")
+    ds = xr.Dataset(
+        {
+            "stress": (tens, np.array(cols[1]), {"units": "Pa", "long_name": "Cauchy stress, tension positive"}),
+            "strain": (tens, np.array(cols[2]), {"units": "1", "long_name": "total (logarithmic-rate) strain"}),
+            "plastic_strain": (tens, np.array(cols[3]), {"units": "1", "long_name": "plastic strain tensor"}),
+            "volumetric_plastic_strain": ("time", np.array(cols[4]), {"units": "1", "long_name": "trace of the plastic strain"}),
+            "equivalent_plastic_strain": ("time", np.array(cols[5]), {"units": "1", "long_name": "equivalent plastic strain (steel)"}),
+            "damage": (("time", "crack"), np.array(cols[6]), {"units": "1", "long_name": "damage along the crack normals"}),
+            "dif_compression": ("time", np.array(cols[7]), {"units": "1", "long_name": "compressive (steel: yield) dynamic increase factor"}),
+            "dif_tension": ("time", np.array(cols[8]), {"units": "1", "long_name": "tensile dynamic increase factor"}),
+            "strain_rate": ("time", np.array(cols[9]), {"units": "s-1", "long_name": "effective strain rate"}),
+            "plastic_work": ("time", np.array(cols[10]), {"units": "J m-3", "long_name": "plastic work per unit volume"}),
+            "damage_dissipation": ("time", np.array(cols[11]), {"units": "J m-3", "long_name": "damage dissipation per unit volume"}),
+        },
+        coords={"time": ("time", t, {"units": "s", "long_name": "time"})},
+    )
+    ds.attrs["material_model"] = mat["model"]
+    return ds
+

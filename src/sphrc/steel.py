@@ -1,0 +1,58 @@
+"""Reinforcing steel: von Mises plasticity with linear isotropic hardening (model-notes 5).
+
+    f = q - (f_y SDIF + H eps_p_eq),   q = sqrt(3/2 s:s)
+
+Radial return: d eps_p_eq = f_trial / (3G + H). Beyond the fracture strain the particle
+carries no stress any more (recorded as failed).
+"""
+
+import numpy as np
+from numba import njit
+
+from .dif import _sdif
+from .state import P_EPS_F, P_FY, P_G, P_H, P_K, P_SRATE, S_DIF_C, S_EPSP, S_EQPS, S_FAILED, S_WP
+
+
+@njit(cache=True)
+def _steel_update(prm, st, sig, D, Wsp, rate, dt, out):
+    """One step of the steel model (see module docstring); ``st`` is updated in place."""
+    if st[S_FAILED] > 0.0:
+        for a in range(3):
+            for b in range(3):
+                out[a, b] = 0.0
+        return
+    G, K = prm[P_G], prm[P_K]
+    sdif = _sdif(rate, prm[P_FY]) if prm[P_SRATE] > 0 else 1.0
+    st[S_DIF_C] = sdif
+    trd = D[0, 0] + D[1, 1] + D[2, 2]
+    tr = np.empty((3, 3))
+    for a in range(3):
+        for b in range(3):
+            rot = 0.0
+            for c in range(3):
+                rot += Wsp[a, c] * sig[c, b] - sig[a, c] * Wsp[c, b]
+            tr[a, b] = sig[a, b] + dt * (2.0 * G * (D[a, b] - (trd / 3.0 if a == b else 0.0)) + rot)
+        tr[a, a] += dt * K * trd
+    p = (tr[0, 0] + tr[1, 1] + tr[2, 2]) / 3.0
+    s = tr.copy()
+    for a in range(3):
+        s[a, a] -= p
+    q = np.sqrt(1.5 * (s * s).sum())
+    sy = prm[P_FY] * sdif + prm[P_H] * st[S_EQPS]
+    ratio = 1.0
+    if q > sy:
+        deq = (q - sy) / (3.0 * G + prm[P_H])
+        ratio = 1.0 - 3.0 * G * deq / q
+        for a in range(3):
+            for b in range(3):
+                st[S_EPSP + 3 * a + b] += 1.5 * deq * s[a, b] / q
+        st[S_EQPS] += deq
+        st[S_WP] += (sy + prm[P_H] * deq) * deq
+        if st[S_EQPS] > prm[P_EPS_F]:
+            st[S_FAILED] = 1.0
+            ratio = 0.0
+            p = 0.0
+    for a in range(3):
+        for b in range(3):
+            out[a, b] = ratio * s[a, b]
+        out[a, a] += p
