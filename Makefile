@@ -22,7 +22,7 @@ test: $(STAMP)
 	$(BIN)/python -m pytest -n $(JOBS) tests
 
 bench: $(STAMP)
-	$(BIN)/python benchmarks/bench_elastic_block.py
+	$(BIN)/python benchmarks/bench_block.py
 
 lint: $(STAMP)
 	$(BIN)/snakemake --lint

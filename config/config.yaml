@@ -3,3 +3,4 @@
 cases:
   bar_on_wall: config/cases/bar_on_wall.yaml
 spacings: [5.0e-3, 2.5e-3]
+materials_file: config/materials.yaml

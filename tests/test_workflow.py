@@ -28,8 +28,9 @@ def test_dry_run_lists_expected_jobs(workdir):
     out = snakemake("-n", "--cores", "1", cwd=workdir)
     assert out.returncode == 0, out.stderr
     text = out.stdout + out.stderr
-    # one case x two spacings: 2 prepare_case, 2 simulate, 1 plot_case, 1 all
-    for rule, count in [("prepare_case", 2), ("simulate", 2), ("plot_case", 1), ("all", 1)]:
+    # one case x two spacings: 2 prepare_case, 2 simulate, 1 plot_case; 1 plot_materials, 1 all
+    for rule, count in [("prepare_case", 2), ("simulate", 2), ("plot_case", 1), ("plot_materials", 1),
+                        ("all", 1)]:
         assert any(line.split()[:2] == [rule, str(count)] for line in text.splitlines()), text
 
 

@@ -7,22 +7,28 @@ import numba
 from .simulation import Simulation
 
 
-def benchmark_case(spacing=0.005, nx=40, ny=25, nz=20):
-    """A concrete-like block (nx x ny x nz particles) moving at 1 m/s onto a rigid wall."""
+MATERIALS = {
+    "elastic": {"density": 2400.0, "youngs_modulus": 3.0e10, "poisson_ratio": 0.2},
+    "concrete": {"model": "concrete", "compressive_strength": 42e6},
+}
+
+
+def benchmark_case(spacing=0.005, nx=40, ny=25, nz=20, material="elastic"):
+    """A block (nx x ny x nz particles) moving at 1 m/s onto a rigid wall."""
     return {
         "name": "benchmark-block",
         "geometry": {"lower": [0, 0, 0], "upper": [nx * spacing, ny * spacing, nz * spacing],
                      "spacing": spacing},
-        "material": {"density": 2400.0, "youngs_modulus": 3.0e10, "poisson_ratio": 0.2},
+        "material": dict(MATERIALS[material]),
         "initial_velocity": [0.0, 0.0, -1.0],
         "walls": [{"point": [0, 0, 0], "normal": [0, 0, 1]}],
         "time": {"end": 1.0, "output_interval": 1.0},
     }
 
 
-def run_benchmark(spacing=0.005, seconds=10.0, printer=print):
+def run_benchmark(spacing=0.005, seconds=10.0, material="elastic", printer=print):
     """Print particles, neighbours, steps/s, particle-steps/s and pair-interactions/s."""
-    sim = Simulation(benchmark_case(spacing))
+    sim = Simulation(benchmark_case(spacing, material=material))
     sim.step()  # compile and warm up
     n, pairs = sim.particles.n, sim.nl.pairs
     steps = 0
@@ -35,6 +41,7 @@ def run_benchmark(spacing=0.005, seconds=10.0, printer=print):
     result = {"particles": n, "neighbours_per_particle": pairs / n, "steps_per_s": rate,
               "particle_steps_per_s": n * rate, "pair_interactions_per_s": pairs * rate,
               "threads": numba.get_num_threads()}
+    printer(f"material                 {material}")
     printer(f"particles                {n}")
     printer(f"neighbours per particle  {pairs / n:.1f}")
     printer(f"numba threads            {result['threads']}")

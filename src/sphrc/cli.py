@@ -1,4 +1,5 @@
-"""Command line: ``sphrc run CASE.yaml -o OUT.nc`` and ``sphrc bench``."""
+"""Command line: ``sphrc run CASE.yaml -o OUT.nc``, ``sphrc material PATH.yaml -o OUT.nc``,
+``sphrc bench``."""
 
 import argparse
 import sys
@@ -27,7 +28,7 @@ def _run(args):
         history, status, code = err.history, f"unstable: {err}", 3
         print(f"sphrc: {err}; the history up to t = {err.time:.6e} s is kept in {args.output}",
               file=sys.stderr)
-    ds = history.to_dataset()
+    ds = history.to_dataset(sim.particle_fields())
     ds.attrs.update(provenance(sim.case, title=f"sphrc run: {sim.case['name']}", status=status,
                                particles=p.n, steps=sim.step_count,
                                wall_time_s=round(getattr(sim, "wall_time", 0.0), 3)))
@@ -35,10 +36,25 @@ def _run(args):
     return code
 
 
+def _material(args):
+    from .config import ConfigError
+    from .material_point import run_config
+    from .output import provenance, write_netcdf
+
+    try:
+        ds, cfg = run_config(args.path)
+    except ConfigError as err:
+        print(f"sphrc: invalid material path {args.path}: {err}", file=sys.stderr)
+        return 2
+    ds.attrs.update(provenance(cfg, title=f"sphrc material point: {cfg['material'].get('model')}"))
+    write_netcdf(ds, args.output)
+    return 0
+
+
 def _bench(args):
     from .bench import run_benchmark
 
-    run_benchmark(spacing=args.spacing, seconds=args.seconds)
+    run_benchmark(spacing=args.spacing, seconds=args.seconds, material=args.material)
     return 0
 
 
@@ -51,9 +67,15 @@ def main(argv=None):
     run.add_argument("-o", "--output", required=True, help="output netCDF file")
     run.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
     run.set_defaults(func=_run)
+    mat = sub.add_parser("material", help="drive one material point along a strain path")
+    mat.add_argument("path", help="material-point YAML file (material + path)")
+    mat.add_argument("-o", "--output", required=True, help="output netCDF file")
+    mat.set_defaults(func=_material)
     bench = sub.add_parser("bench", help="time steps of a ~20,000-particle elastic block")
     bench.add_argument("--spacing", type=float, default=0.005, help="particle spacing, m")
     bench.add_argument("--seconds", type=float, default=10.0, help="timed wall-clock seconds")
+    bench.add_argument("--material", choices=["elastic", "concrete"], default="elastic",
+                       help="material of the block")
     bench.set_defaults(func=_bench)
     args = parser.parse_args(argv)
     if args.threads:

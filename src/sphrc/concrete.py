@@ -30,7 +30,7 @@ import numpy as np
 from numba import njit
 
 from .dif import _cdif, _tdif
-from .linalg3 import _sym_eig
+from .linalg3 import _matmul, _rotate, _sym_eig, _sym_eigvals
 from .state import (P_ALPHA, P_CAPSCALE, P_CRATE, P_E, P_FC, P_FT, P_G, P_GF, P_HBAND, P_HCAP,
                     P_K, P_KDP, P_LAM, P_TRATE, S_CRACKED, S_DAMAGE, S_DIF_C, S_DIF_T, S_EPSP,
                     S_EVP, S_FRAME, S_KAPPA, S_SEFF, S_WD, S_WP)
@@ -111,9 +111,10 @@ def _softening_damage(kappa, e_cr, e_u):
 
 
 @njit(cache=True)
-def _concrete_update(prm, st, sig, D, Wsp, rate, dt, out):
+def _concrete_update(prm, st, sig, D, Q, rate, dt, out):
     """One step of the concrete model: ``st`` is the particle's state row (updated in place),
-    ``sig`` the current (damaged) stress, D / Wsp the rate of deformation and spin."""
+    ``sig`` the current (damaged) stress, D the rate of deformation, Q the step's incremental
+    rotation (the crack frame and the effective stress co-rotate with it)."""
     E, G, K, lam = prm[P_E], prm[P_G], prm[P_K], prm[P_LAM]
     fcu = prm[P_FC] / 1e6
     cdif = _cdif(rate, fcu) if prm[P_CRATE] > 0 else 1.0
@@ -127,12 +128,10 @@ def _concrete_update(prm, st, sig, D, Wsp, rate, dt, out):
     seff = st[S_SEFF:S_SEFF + 9].reshape((3, 3))
     trd = D[0, 0] + D[1, 1] + D[2, 2]
     tr = np.empty((3, 3))
+    _rotate(seff, Q, tr)
     for a in range(3):
         for b in range(3):
-            rot = 0.0
-            for c in range(3):
-                rot += Wsp[a, c] * seff[c, b] - seff[a, c] * Wsp[c, b]
-            tr[a, b] = seff[a, b] + dt * (2.0 * G * D[a, b] + rot)
+            tr[a, b] += dt * 2.0 * G * D[a, b]
         tr[a, a] += dt * lam * trd
     i1_tr = tr[0, 0] + tr[1, 1] + tr[2, 2]
     s_tr = tr.copy()
@@ -157,26 +156,18 @@ def _concrete_update(prm, st, sig, D, Wsp, rate, dt, out):
         for b in range(3):
             seff[a, b] = new[a, b]
     # tension: crack initiation, frame co-rotation, damage growth and degradation
-    Q = st[S_FRAME:S_FRAME + 9].reshape((3, 3))
+    frame = st[S_FRAME:S_FRAME + 9].reshape((3, 3))
     if st[S_CRACKED] == 0.0:
-        vals = np.empty(3)
-        _sym_eig(new, vals, Q)
-        if vals[0] > ft:
+        if _sym_eigvals(new)[0] > ft:  # cheap closed form; the eigenvectors only on initiation
+            vals = np.empty(3)
+            _sym_eig(new, vals, frame)
             st[S_CRACKED] = 1.0
-    else:
-        for r in range(3):  # n <- n + dt W n, then re-orthonormalise (Gram-Schmidt)
-            n0 = Q[r, 0] + dt * (Wsp[0, 0] * Q[r, 0] + Wsp[0, 1] * Q[r, 1] + Wsp[0, 2] * Q[r, 2])
-            n1 = Q[r, 1] + dt * (Wsp[1, 0] * Q[r, 0] + Wsp[1, 1] * Q[r, 1] + Wsp[1, 2] * Q[r, 2])
-            n2 = Q[r, 2] + dt * (Wsp[2, 0] * Q[r, 0] + Wsp[2, 1] * Q[r, 1] + Wsp[2, 2] * Q[r, 2])
-            Q[r, 0], Q[r, 1], Q[r, 2] = n0, n1, n2
-        for r in range(3):
-            for p in range(r):
-                dot = Q[r, 0] * Q[p, 0] + Q[r, 1] * Q[p, 1] + Q[r, 2] * Q[p, 2]
-                for c in range(3):
-                    Q[r, c] -= dot * Q[p, c]
-            nrm = np.sqrt(Q[r, 0] ** 2 + Q[r, 1] ** 2 + Q[r, 2] ** 2)
-            for c in range(3):
-                Q[r, c] /= nrm
+    else:  # crack normals co-rotate: n <- Q n (rows of frame)
+        rotated = np.empty((3, 3))
+        _matmul(frame, Q.T.copy(), rotated)
+        for a in range(3):
+            for b in range(3):
+                frame[a, b] = rotated[a, b]
     if st[S_CRACKED] == 0.0:
         for a in range(3):
             for b in range(3):
@@ -189,7 +180,7 @@ def _concrete_update(prm, st, sig, D, Wsp, rate, dt, out):
             s = 0.0
             for c in range(3):
                 for e in range(3):
-                    s += Q[a, c] * new[c, e] * Q[b, e]
+                    s += frame[a, c] * new[c, e] * frame[b, e]
             loc[a, b] = s
     e_cr = ft / E
     e_u = max(2.0 * prm[P_GF] / (ft * prm[P_HBAND]), 1.0000001 * e_cr)
@@ -216,5 +207,5 @@ def _concrete_update(prm, st, sig, D, Wsp, rate, dt, out):
             s = 0.0
             for c in range(3):
                 for e in range(3):
-                    s += Q[c, a] * loc[c, e] * Q[e, b]
+                    s += frame[c, a] * loc[c, e] * frame[e, b]
             out[a, b] = s

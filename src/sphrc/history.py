@@ -13,10 +13,16 @@ SCALARS = {
     "viscous_work": ("J", "work done by the artificial-viscosity forces"),
     "contact_work": ("J", "work done by the contact forces"),
     "gravity_work": ("J", "work done by gravity"),
+    "boundary_work": ("J", "work done by the reactions holding prescribed velocities"),
     "energy_error": ("J", "energy balance error: E_kin + E_int - sum of work - E_kin(0)"),
     "min_pair_distance": ("m", "smallest distance between neighbouring particles"),
     "max_speed": ("m s-1", "largest particle speed"),
     "min_jacobian": ("1", "smallest determinant of the deformation gradient"),
+    "plastic_work": ("J", "plastic work of all particles"),
+    "damage_dissipation": ("J", "energy dissipated by tensile damage"),
+    "max_damage": ("1", "largest damage of any particle along any crack normal"),
+    "max_equivalent_plastic_strain": ("1", "largest equivalent plastic strain (steel)"),
+    "min_volumetric_plastic_strain": ("1", "most negative volumetric plastic strain (compaction)"),
     "max_principal_stress": ("Pa", "largest principal stress of any particle (tension positive)"),
     "min_principal_stress": ("Pa", "smallest principal stress of any particle (tension positive)"),
 }
@@ -47,7 +53,9 @@ class History:
     def __len__(self):
         return len(self.time)
 
-    def to_dataset(self):
+    def to_dataset(self, fields=None):
+        """The histories as a Dataset; ``fields`` (name -> (dims, array, attrs)) adds
+        per-particle fields on the dimension ``particle``."""
         n = len(self.time)
         coords = {
             "time": ("time", np.array(self.time), {"units": "s", "long_name": "simulated time",
@@ -72,4 +80,6 @@ class History:
                               {"units": "N", "long_name": "force exerted by the wall on the body"})
         data["wall_impulse"] = (("time", "wall", "component"), stack(self.wall_impulse, nw),
                                 {"units": "N s", "long_name": "time integral of the wall force since t = 0"})
+        if fields:
+            data.update(fields)
         return xr.Dataset(data, coords=coords)

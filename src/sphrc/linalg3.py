@@ -93,3 +93,31 @@ def _sym_eig(a, vals, vecs):
         vals[r] = m[order[r], order[r]]
         for k in range(3):
             vecs[r, k] = v[k, order[r]]
+
+
+@njit(cache=True, inline="always")
+def _hughes_winget(Wsp, dt, Q):
+    """Q = (I - dt/2 W)^-1 (I + dt/2 W): the orthogonal incremental rotation of the Jaumann
+    rate (Hughes & Winget 1980), exact for invariants under any spin."""
+    A = np.empty((3, 3))
+    B = np.empty((3, 3))
+    Ainv = np.empty((3, 3))
+    for a in range(3):
+        for b in range(3):
+            d = 1.0 if a == b else 0.0
+            A[a, b] = d - 0.5 * dt * Wsp[a, b]
+            B[a, b] = d + 0.5 * dt * Wsp[a, b]
+    _inv(A, Ainv)
+    _matmul(Ainv, B, Q)
+
+
+@njit(cache=True, inline="always")
+def _rotate(T, Q, out):
+    """out = Q T Q^T."""
+    for a in range(3):
+        for b in range(3):
+            s = 0.0
+            for c in range(3):
+                for e in range(3):
+                    s += Q[a, c] * T[c, e] * Q[b, e]
+            out[a, b] = s

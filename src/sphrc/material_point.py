@@ -11,10 +11,10 @@ import copy
 import numpy as np
 import xarray as xr
 
-from .config import check_material, load_schema, validate
+from .config import ConfigError, check_material, load_schema, load_yaml, validate
 from .materials import MaterialTable, _update_stress
 from .state import (NSTATE, S_DAMAGE, S_DIF_C, S_DIF_T, S_EPSP, S_EQPS, S_EVP, S_FRAME, S_RATE,
-                    S_WD, S_WP)
+                    S_SEFF, S_WD, S_WP)
 
 AXES = {"xx": (0, 0), "yy": (1, 1), "zz": (2, 2), "xy": (0, 1), "xz": (0, 2), "yz": (1, 2)}
 
@@ -32,6 +32,35 @@ def hydrostatic(rate, volumetric_strain, steps):
     """Segment: equal normal strain rates, trace(eps) reaching ``volumetric_strain``."""
     L = np.eye(3) * np.sign(volumetric_strain) * abs(rate) / 3.0
     return {"L": L, "duration": abs(volumetric_strain / rate), "steps": steps, "stress_free": []}
+
+
+def segments_from_config(path):
+    """Segments of a validated ``path`` list (material_point.schema.yaml)."""
+    segs = []
+    for n, seg in enumerate(path):
+        if seg["kind"] in ("uniaxial", "hydrostatic"):
+            if "strain" not in seg:
+                raise ConfigError(f"config section 'path.{n}' ({seg['kind']}) lacks required key 'strain'")
+            if seg["kind"] == "uniaxial":
+                segs.append(uniaxial(seg["rate"], seg["strain"], seg["steps"], seg["axis"]))
+            else:
+                segs.append(hydrostatic(seg["rate"], seg["strain"], seg["steps"]))
+        else:
+            missing = [k for k in ("L", "duration") if k not in seg]
+            if missing:
+                raise ConfigError(f"config section 'path.{n}' (general) lacks required key(s) {missing}")
+            segs.append({"L": np.array(seg["L"], float), "duration": seg["duration"],
+                         "steps": seg["steps"], "stress_free": seg["stress_free"]})
+    return segs
+
+
+def run_config(path_or_dict):
+    """Validate a material-point file and drive it; returns (Dataset, validated config)."""
+    cfg = load_yaml(path_or_dict) if not isinstance(path_or_dict, dict) else copy.deepcopy(path_or_dict)
+    validate(cfg, load_schema("material_point"))
+    segs = segments_from_config(cfg["path"])
+    ds = drive(cfg["material"], segs, spacing=cfg["spacing"])
+    return ds, cfg
 
 
 def drive(material, segments, spacing=0.01, state=None, stress=None):
@@ -109,7 +138,7 @@ def _elastic_block(free, E, nu):
 
 
 def _sample(t, sig, eps, st):
-    return (t, sig.copy(), eps.copy(), st[S_EPSP:S_EPSP + 9].reshape(3, 3).copy(), st[S_EVP],
+    return (t, sig.copy(), st[S_SEFF:S_SEFF + 9].reshape(3, 3).copy(), eps.copy(), st[S_EPSP:S_EPSP + 9].reshape(3, 3).copy(), st[S_EVP],
             st[S_EQPS], st[S_DAMAGE:S_DAMAGE + 3].copy(), st[S_DIF_C], st[S_DIF_T], st[S_RATE],
             st[S_WP], st[S_WD])
 
@@ -121,16 +150,17 @@ def _dataset(rows, mat):
     ds = xr.Dataset(
         {
             "stress": (tens, np.array(cols[1]), {"units": "Pa", "long_name": "Cauchy stress, tension positive"}),
-            "strain": (tens, np.array(cols[2]), {"units": "1", "long_name": "total (logarithmic-rate) strain"}),
-            "plastic_strain": (tens, np.array(cols[3]), {"units": "1", "long_name": "plastic strain tensor"}),
-            "volumetric_plastic_strain": ("time", np.array(cols[4]), {"units": "1", "long_name": "trace of the plastic strain"}),
-            "equivalent_plastic_strain": ("time", np.array(cols[5]), {"units": "1", "long_name": "equivalent plastic strain (steel)"}),
-            "damage": (("time", "crack"), np.array(cols[6]), {"units": "1", "long_name": "damage along the crack normals"}),
-            "dif_compression": ("time", np.array(cols[7]), {"units": "1", "long_name": "compressive (steel: yield) dynamic increase factor"}),
-            "dif_tension": ("time", np.array(cols[8]), {"units": "1", "long_name": "tensile dynamic increase factor"}),
-            "strain_rate": ("time", np.array(cols[9]), {"units": "s-1", "long_name": "effective strain rate"}),
-            "plastic_work": ("time", np.array(cols[10]), {"units": "J m-3", "long_name": "plastic work per unit volume"}),
-            "damage_dissipation": ("time", np.array(cols[11]), {"units": "J m-3", "long_name": "damage dissipation per unit volume"}),
+            "effective_stress": (tens, np.array(cols[2]), {"units": "Pa", "long_name": "effective (undamaged) stress the plasticity acts on"}),
+            "strain": (tens, np.array(cols[3]), {"units": "1", "long_name": "total strain: time integral of D, co-rotated"}),
+            "plastic_strain": (tens, np.array(cols[4]), {"units": "1", "long_name": "plastic strain tensor"}),
+            "volumetric_plastic_strain": ("time", np.array(cols[5]), {"units": "1", "long_name": "trace of the plastic strain"}),
+            "equivalent_plastic_strain": ("time", np.array(cols[6]), {"units": "1", "long_name": "equivalent plastic strain (steel)"}),
+            "damage": (("time", "crack"), np.array(cols[7]), {"units": "1", "long_name": "damage along the crack normals"}),
+            "dif_compression": ("time", np.array(cols[8]), {"units": "1", "long_name": "compressive (steel: yield) dynamic increase factor"}),
+            "dif_tension": ("time", np.array(cols[9]), {"units": "1", "long_name": "tensile dynamic increase factor"}),
+            "strain_rate": ("time", np.array(cols[10]), {"units": "s-1", "long_name": "effective strain rate"}),
+            "plastic_work": ("time", np.array(cols[11]), {"units": "J m-3", "long_name": "plastic work per unit volume"}),
+            "damage_dissipation": ("time", np.array(cols[12]), {"units": "J m-3", "long_name": "damage dissipation per unit volume"}),
         },
         coords={"time": ("time", t, {"units": "s", "long_name": "time"})},
     )

@@ -6,7 +6,9 @@ concrete.py). Every model advances its stress with the Jaumann rate
 
     dsigma/dt = C : D + W sigma - sigma W,    D = sym(L), W = skew(L),
 
-followed by the model's return mapping. The effective strain rate is the largest absolute
+integrated as sigma_trial = Q sigma Q^T + dt C : D with the Hughes-Winget rotation
+Q = (I - dt W / 2)^-1 (I + dt W / 2), which leaves every invariant unchanged under a rigid
+rotation, followed by the model's return mapping. The effective strain rate is the largest absolute
 principal value of D (equal to the applied rate in a uniaxial test).
 """
 
@@ -16,7 +18,7 @@ import numpy as np
 from numba import njit
 
 from .concrete import _concrete_update
-from .linalg3 import _sym_eigvals
+from .linalg3 import _hughes_winget, _rotate, _sym_eigvals
 from .state import (CONCRETE, MODEL_CODES, NPARAM, P_ALPHA, P_CAPSCALE, P_CRATE, P_E,
                     P_EPS_F, P_FC, P_FT, P_FY, P_G, P_GF, P_H, P_HBAND, P_HCAP, P_K, P_KDP,
                     P_LAM, P_NU, P_RHO, P_SRATE, P_TRATE, S_RATE, S_SEFF, STEEL)
@@ -55,7 +57,7 @@ def parameter_row(mat, spacing):
         row[P_FY] = mat["yield_strength"]
         row[P_H] = mat["hardening_modulus"]
         row[P_EPS_F] = mat["fracture_strain"]
-        row[P_SRATE] = float(mat["rate_effects"])
+        row[P_SRATE] = float(mat["rate_effects"]["yield"])
     elif mat["model"] == "concrete":
         row[P_FC], row[P_FT] = mat["compressive_strength"], mat["tensile_strength"]
         row[P_ALPHA], row[P_KDP] = drucker_prager_constants(mat)
@@ -98,18 +100,18 @@ def _update_stress(model, prm, st, sig, L, dt, out):
     e0, _, e2 = _sym_eigvals(D)
     rate = max(abs(e0), abs(e2))
     st[S_RATE] = rate
+    Q = np.empty((3, 3))
+    _hughes_winget(Wsp, dt, Q)
     if model == STEEL:
-        _steel_update(prm, st, sig, D, Wsp, rate, dt, out)
+        _steel_update(prm, st, sig, D, Q, rate, dt, out)
     elif model == CONCRETE:
-        _concrete_update(prm, st, sig, D, Wsp, rate, dt, out)
+        _concrete_update(prm, st, sig, D, Q, rate, dt, out)
     else:
+        _rotate(sig, Q, out)
         trd = D[0, 0] + D[1, 1] + D[2, 2]
         for a in range(3):
             for b in range(3):
-                rot = 0.0
-                for c in range(3):
-                    rot += Wsp[a, c] * sig[c, b] - sig[a, c] * Wsp[c, b]
-                out[a, b] = sig[a, b] + dt * (2.0 * prm[P_G] * D[a, b] + rot)
+                out[a, b] += dt * 2.0 * prm[P_G] * D[a, b]
             out[a, a] += dt * prm[P_LAM] * trd
     if model != CONCRETE:
         for a in range(3):

@@ -66,3 +66,44 @@ def plot_impact_case(run_files, case_file, png, pdf):
 def load_case_attrs(ds):
     """The validated case a run was made from, read back from its global attributes."""
     return yaml.safe_load(ds.attrs["config"])
+
+
+def plot_material_responses(materials_file, png, pdf, spacing=0.01, fast_rate=10.0):
+    """Uniaxial compression, uniaxial tension and hydrostatic compression of each concrete, and
+    uniaxial tension of each steel, quasi-static and at ``fast_rate`` (1/s) with rate effects."""
+    from .config import load_yaml
+    from .material_point import drive, hydrostatic, uniaxial
+
+    mats = load_yaml(materials_file)["materials"]
+    concretes = {k: m for k, m in mats.items() if m.get("model") == "concrete"}
+    steels = {k: m for k, m in mats.items() if m.get("model") == "steel"}
+    with plt.rc_context(STYLE):
+        fig, ax = plt.subplots(1, 4, figsize=(14, 3.4), constrained_layout=True)
+        for n, (name, mat) in enumerate(concretes.items()):
+            for rate, ls in ((1e-5, "-"), (fast_rate, "--")):
+                kw = {"ls": ls, "color": f"C{n}", "label": f"{name}, {rate:g}/s"}
+                c = drive(mat, [uniaxial(rate, -0.004, 400)], spacing)
+                ax[0].plot(-c.strain[:, 0, 0] * 1e3, -c.stress[:, 0, 0] / 1e6, **kw)
+                t = drive(mat, [uniaxial(rate, 0.014, 3000)], spacing)
+                ax[1].plot(t.strain[:, 0, 0] * 1e3, t.stress[:, 0, 0] / 1e6, **kw)
+                h = drive(mat, [hydrostatic(rate, -0.02, 400)], spacing)
+                ev = -np.trace(h.strain.values, axis1=1, axis2=2)
+                ax[2].plot(ev * 1e3, -np.trace(h.stress.values, axis1=1, axis2=2) / 1e6, **kw)
+        for n, (name, mat) in enumerate(steels.items()):
+            for rate, ls in ((1e-5, "-"), (fast_rate, "--")):
+                s = drive(mat, [uniaxial(rate, 0.05, 500)], spacing)
+                ax[3].plot(s.strain[:, 0, 0] * 1e2, s.stress[:, 0, 0] / 1e6, ls=ls, color=f"C{n}",
+                           label=f"{name}, {rate:g}/s")
+        ax[0].set(xlabel="axial strain (‰, compression)", ylabel="axial stress (MPa, compression)",
+                  title="Concrete: uniaxial compression")
+        ax[1].set(xlabel="axial strain (‰)", ylabel="axial stress (MPa)",
+                  title=f"Concrete: uniaxial tension (crack band {spacing * 1e3:g} mm)")
+        ax[2].set(xlabel="volumetric strain (‰, compaction)", ylabel="-I1 (MPa)",
+                  title="Concrete: hydrostatic compression (cap)")
+        ax[3].set(xlabel="axial strain (%)", ylabel="axial stress (MPa)", title="Steel: uniaxial tension")
+        for a in ax:
+            a.legend(fontsize=6)
+        fig.suptitle("Material-point responses: quasi-static (solid) and with strain-rate effects (dashed)")
+        fig.savefig(png)
+        fig.savefig(pdf)
+        plt.close(fig)

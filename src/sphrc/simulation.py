@@ -22,6 +22,7 @@ from .history import History
 from .materials import MaterialTable
 from .neighbours import build_neighbours, reverse_pairs
 from .particles import Particles, box_lattice
+from .state import S_DAMAGE, S_EQPS, S_EVP, S_FAILED, S_RATE, S_WD, S_WP
 
 
 class InstabilityError(RuntimeError):
@@ -69,9 +70,11 @@ class Simulation:
         p.v[:] = c["initial_velocity"]
         for box in c["fixed"]:
             inside = np.all((X >= np.array(box["lower"]) - 1e-12) & (X <= np.array(box["upper"]) + 1e-12), axis=1)
-            p.bc_mask[inside] = True
-            p.bc_velocity[inside] = box["velocity"]
-            p.v[inside] = box["velocity"]
+            for k, vk in enumerate(box["velocity"]):
+                if vk is not None:
+                    p.bc_mask[inside, k] = True
+                    p.bc_velocity[inside, k] = vk
+                    p.v[inside, k] = vk
         self.walls = [(w["name"], np.array(w["point"], float), np.array(w["normal"], float) / np.linalg.norm(w["normal"]))
                       for w in c["walls"]]
         self.probe_names = list(c["probes"])
@@ -81,7 +84,8 @@ class Simulation:
         self.step_count = 0
         self.dt = 0.0
         self._dt0 = None
-        self.work = dict(hourglass_work=0.0, viscous_work=0.0, contact_work=0.0, gravity_work=0.0)
+        self.work = dict(hourglass_work=0.0, viscous_work=0.0, contact_work=0.0, gravity_work=0.0,
+                         boundary_work=0.0)
         self.wall_force = np.zeros((len(self.walls), 3))
         self.wall_impulse = np.zeros((len(self.walls), 3))
         self.f_stress = np.zeros((n, 3))
@@ -114,7 +118,8 @@ class Simulation:
 
     def _power(self):
         p = self.particles
-        return np.array(tlsph._work_rates(p.v, p.mass, self.gravity, p.f_hg, p.f_av, p.f_contact))
+        return np.array(tlsph._work_rates(p.v, p.a, p.mass, self.gravity, p.f_hg, p.f_av, p.f_contact,
+                                          p.bc_mask))
 
     def step(self):
         """Advance one time step."""
@@ -178,9 +183,40 @@ class Simulation:
                     max_speed=float(np.sqrt((p.v ** 2).sum(axis=1)).max()),
                     min_jacobian=float(p.J.min()))
         scal["max_principal_stress"], scal["min_principal_stress"] = tlsph._principal_stress_range(p.stress)
+        st = p.state
+        scal.update(plastic_work=float(st[:, S_WP] @ p.vol), damage_dissipation=float(st[:, S_WD] @ p.vol),
+                    max_damage=float(st[:, S_DAMAGE:S_DAMAGE + 3].max()),
+                    max_equivalent_plastic_strain=float(st[:, S_EQPS].max()),
+                    min_volumetric_plastic_strain=float(st[:, S_EVP].min()))
         idx = self.probe_index
         self.history.append(self.time, scal, p.x[idx] - p.X[idx], p.v[idx], self.wall_force.copy(),
                             self.wall_impulse.copy())
+
+    def particle_fields(self):
+        """End-of-run per-particle fields (dimension ``particle``) for the output file."""
+        p, st = self.particles, self.particles.state
+        vec = ("particle", "component")
+
+        def v(dims, arr, units, long_name):
+            return (dims, np.asarray(arr), {"units": units, "long_name": long_name})
+
+        i1 = np.trace(p.stress, axis1=1, axis2=2)
+        dev = p.stress - i1[:, None, None] / 3 * np.eye(3)
+        return {
+            "reference_position": v(vec, p.X, "m", "particle position at t = 0"),
+            "displacement": v(vec, p.u, "m", "particle displacement at the end of the run"),
+            "velocity": v(vec, p.v, "m s-1", "particle velocity at the end of the run"),
+            "material_index": v("particle", p.material, "1", "index of the particle's material"),
+            "pressure": v("particle", -i1 / 3, "Pa", "pressure -I1/3 (compression positive)"),
+            "von_mises_stress": v("particle", np.sqrt(1.5 * (dev ** 2).sum(axis=(1, 2))), "Pa",
+                                  "von Mises equivalent stress"),
+            "damage": v(("particle", "crack"), st[:, S_DAMAGE:S_DAMAGE + 3], "1",
+                        "damage along the three crack normals"),
+            "equivalent_plastic_strain": v("particle", st[:, S_EQPS], "1", "equivalent plastic strain (steel)"),
+            "volumetric_plastic_strain": v("particle", st[:, S_EVP], "1", "volumetric plastic strain"),
+            "strain_rate": v("particle", st[:, S_RATE], "s-1", "effective strain rate in the last step"),
+            "failed": v("particle", st[:, S_FAILED], "1", "1 where the steel has fractured"),
+        }
 
     def run(self, progress=True):
         """Run to ``time.end``, recording every ``time.output_interval``; returns the History."""

@@ -10,12 +10,14 @@ import numpy as np
 from numba import njit
 
 from .dif import _sdif
+from .linalg3 import _rotate
 from .state import P_EPS_F, P_FY, P_G, P_H, P_K, P_SRATE, S_DIF_C, S_EPSP, S_EQPS, S_FAILED, S_WP
 
 
 @njit(cache=True)
-def _steel_update(prm, st, sig, D, Wsp, rate, dt, out):
-    """One step of the steel model (see module docstring); ``st`` is updated in place."""
+def _steel_update(prm, st, sig, D, Q, rate, dt, out):
+    """One step of the steel model (see module docstring); ``st`` is updated in place,
+    Q is the step's incremental rotation."""
     if st[S_FAILED] > 0.0:
         for a in range(3):
             for b in range(3):
@@ -26,12 +28,10 @@ def _steel_update(prm, st, sig, D, Wsp, rate, dt, out):
     st[S_DIF_C] = sdif
     trd = D[0, 0] + D[1, 1] + D[2, 2]
     tr = np.empty((3, 3))
+    _rotate(sig, Q, tr)
     for a in range(3):
         for b in range(3):
-            rot = 0.0
-            for c in range(3):
-                rot += Wsp[a, c] * sig[c, b] - sig[a, c] * Wsp[c, b]
-            tr[a, b] = sig[a, b] + dt * (2.0 * G * (D[a, b] - (trd / 3.0 if a == b else 0.0)) + rot)
+            tr[a, b] += dt * 2.0 * G * (D[a, b] - (trd / 3.0 if a == b else 0.0))
         tr[a, a] += dt * K * trd
     p = (tr[0, 0] + tr[1, 1] + tr[2, 2]) / 3.0
     s = tr.copy()

@@ -362,20 +362,24 @@ def _drift(X, u, x, v, dt):
 
 
 @njit(cache=True, parallel=True)
-def _work_rates(v, mass, gravity, f_hg, f_av, f_contact):
-    """Power of hourglass, viscous, contact and gravity forces: sum_i f_i . v_i."""
+def _work_rates(v, a, mass, gravity, f_hg, f_av, f_contact, bc_mask):
+    """Power of hourglass, viscous, contact and gravity forces (sum_i f_i . v_i) and of the
+    reactions that hold prescribed velocity components (-m_i a_i . v_i over those)."""
     n = v.shape[0]
     p_hg = 0.0
     p_av = 0.0
     p_c = 0.0
     p_g = 0.0
+    p_bc = 0.0
     for i in prange(n):
         for k in range(3):
             p_hg += f_hg[i, k] * v[i, k]
             p_av += f_av[i, k] * v[i, k]
             p_c += f_contact[i, k] * v[i, k]
             p_g += mass[i] * gravity[k] * v[i, k]
-    return p_hg, p_av, p_c, p_g
+            if bc_mask[i, k]:
+                p_bc -= mass[i] * a[i, k] * v[i, k]
+    return p_hg, p_av, p_c, p_g, p_bc
 
 
 @njit(cache=True, parallel=True)

@@ -15,6 +15,10 @@ properties:
     description: Particle spacings dx (m); every case runs at each, overriding geometry.spacing.
     minItems: 1
     items: {type: number, exclusiveMinimum: 0, description: "Particle spacing, m."}
+  materials_file:
+    type: string
+    default: config/materials.yaml
+    description: Materials file (materials + provenance) whose material-point responses are drawn.
   threads:
     type: integer
     minimum: 1

@@ -138,11 +138,11 @@ properties:
         upper: {type: array, items: {type: number}, minItems: 3, maxItems: 3, description: "Upper corner, m."}
         velocity:
           type: array
-          items: {type: number}
+          items: {type: [number, "null"]}
           minItems: 3
           maxItems: 3
           default: [0.0, 0.0, 0.0]
-          description: Prescribed velocity of the particles in the box, m/s.
+          description: "Prescribed velocity (vx, vy, vz) of the particles in the box, m/s; null leaves a component free (a roller)."
   walls:
     type: array
     default: []

@@ -1,0 +1,52 @@
+# Materials of the Fujikake et al. (2009) specimens, used by the material-response figure
+# (and by the drop-weight specimens). Every number's source is in `provenance`; values
+# marked UNVERIFIED are the ones model-notes.md section 6 lists as commonly reported but
+# not verified against the test report.
+materials:
+  concrete:
+    model: concrete
+    compressive_strength: 42.0e6
+    fracture_energy: 120.0
+  D10:
+    model: steel
+    density: 7850.0
+    youngs_modulus: 2.0e11
+    poisson_ratio: 0.3
+    yield_strength: 295.0e6
+    hardening_modulus: 2.0e9
+    fracture_strain: 0.1
+  D13:
+    model: steel
+    density: 7850.0
+    youngs_modulus: 2.0e11
+    poisson_ratio: 0.3
+    yield_strength: 397.0e6
+    hardening_modulus: 2.0e9
+    fracture_strain: 0.1
+  D16:
+    model: steel
+    density: 7850.0
+    youngs_modulus: 2.0e11
+    poisson_ratio: 0.3
+    yield_strength: 426.0e6
+    hardening_modulus: 2.0e9
+    fracture_strain: 0.1
+  D22:
+    model: steel
+    density: 7850.0
+    youngs_modulus: 2.0e11
+    poisson_ratio: 0.3
+    yield_strength: 418.0e6
+    hardening_modulus: 2.0e9
+    fracture_strain: 0.1
+provenance:
+  concrete.compressive_strength: "UNVERIFIED: 42 MPa, commonly reported for the tests (model-notes 3, 6)"
+  concrete.fracture_energy: "ASSUMED: within the 100-150 N/m range of model-notes 3"
+  concrete (other values): "defaults of model-notes 3: f_t = 0.33 sqrt(f'c), E = 4700 sqrt(f'c), nu = 0.2, rho = 2400"
+  steel E, nu, rho: "model-notes 5: 200 GPa, 0.3, 7850 kg/m3"
+  D10.yield_strength: "UNVERIFIED: 295 MPa (model-notes 6)"
+  D13.yield_strength: "UNVERIFIED: 397 MPa (model-notes 6)"
+  D16.yield_strength: "UNVERIFIED: 426 MPa (model-notes 6)"
+  D22.yield_strength: "UNVERIFIED: 418 MPa (model-notes 6)"
+  hardening_modulus: "ASSUMED: 1 % of E (no value in the available sources)"
+  fracture_strain: "ASSUMED: 0.1 (no value in the available sources)"

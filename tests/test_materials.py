@@ -1,0 +1,277 @@
+"""Concrete and steel models at a material point (paper eqs. 8-16, model-notes sections 3-5)."""
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+from sphrc.config import ConfigError, check_material
+from sphrc.dif import compression_dif, steel_dif, tension_dif
+from sphrc.material_point import _solve_step, drive, hydrostatic, uniaxial
+from sphrc.materials import MaterialTable, drucker_prager_constants
+from sphrc.state import NSTATE, S_EPSP, S_EQPS, S_EVP, S_FRAME, S_SEFF
+
+FC = 42e6
+CONCRETE = {"model": "concrete", "compressive_strength": FC}
+NO_RATE = {"compression": False, "tension": False}
+STEEL_D16 = {"model": "steel", "density": 7850.0, "youngs_modulus": 2.0e11, "poisson_ratio": 0.3,
+             "yield_strength": 426e6, "hardening_modulus": 0.0, "fracture_strain": 0.1}
+
+
+def concrete(**kw):
+    """The test concrete with every default filled in (as a case would have it)."""
+    return check_material({**CONCRETE, **kw})
+
+
+# --- strain-rate factors -------------------------------------------------------------------
+# Reference values computed by hand (plain floating point from the printed formulas, f_cu =
+# 42 MPa; steel f_y = 426 MPa and 295 MPa): rate, CDIF, TDIF, SDIF(426), SDIF(295)
+DIF_TABLE = [
+    (1e-3, 1.1035893371582333, 1.1825498428020502, 1.0785507364636073, 1.110446359236191),
+    (1.0, 1.3400970859384, 1.4434786467474832, 1.353201027375586, 1.5205137021853496),
+    (10.0, 1.4297030769669898, 1.542673432008389, 1.4594959646592482, 1.6884489047604638),
+    (30.0, 1.4745433139322683, 1.5923753810486247, 1.513114653522181, 1.7749894959566463),
+    (100.0, 2.2147474020176223, 2.396706671518755, 1.5741404475488954, 1.8749319390475914),
+]
+
+
+@pytest.mark.parametrize("rate,cdif,tdif,s426,s295", DIF_TABLE)
+def test_dif_equals_hand_computed_values(rate, cdif, tdif, s426, s295):
+    # tolerance 1e-6 relative (acceptance)
+    assert_allclose(compression_dif(rate, 42.0), cdif, rtol=1e-6)
+    assert_allclose(tension_dif(rate, 42.0), tdif, rtol=1e-6)
+    assert_allclose(steel_dif(rate, 426e6), s426, rtol=1e-6)
+    assert_allclose(steel_dif(rate, 295e6), s295, rtol=1e-6)
+
+
+def test_dif_branches_meet_at_30_per_second():
+    # the printed forms are continuous at 30/s within 1 % (acceptance; measured 0.55 / 0.76 %)
+    lo, hi = 30.0 * (1 - 1e-9), 30.0 * (1 + 1e-9)
+    assert abs(compression_dif(hi, 42.0) / compression_dif(lo, 42.0) - 1) < 0.01
+    assert abs(tension_dif(hi, 42.0) / tension_dif(lo, 42.0) - 1) < 0.01
+
+
+def test_dif_never_below_one():
+    rates = np.logspace(-9, 3, 50)
+    for f in (compression_dif(rates, 42.0), tension_dif(rates, 42.0), steel_dif(rates, 426e6)):
+        assert (f >= 1.0).all()
+
+
+# --- concrete ------------------------------------------------------------------------------
+@pytest.mark.parametrize("rate", [1e-5, 10.0, 100.0])
+def test_uniaxial_compression_peak(rate):
+    # reference: the DP calibration passes through f'c in uniaxial compression; with rates on
+    # the strengths scale by CDIF at the applied rate. Tolerance 2 % (acceptance).
+    ds = drive(concrete(), [uniaxial(rate, -0.004, 400)])
+    peak = -ds.stress.values[:, 0, 0].min()
+    assert abs(peak / (FC * float(compression_dif(rate, 42.0))) - 1) < 0.02
+    # lateral stresses stay free (mixed control works)
+    assert np.abs(ds.stress.values[:, 1:, 1:]).max() < 1e-6 * FC
+
+
+@pytest.mark.parametrize("calibration", ["biaxial", "tension"])
+def test_drucker_prager_calibrations(calibration):
+    # reference: model-notes section 3; both pass through (-f'c) in uniaxial compression, the
+    # tension one through f_t in uniaxial tension, the biaxial one through 1.16 f'c biaxially
+    mat = concrete(dp_calibration=calibration, biaxial_strength_ratio=1.16)
+    alpha, k = drucker_prager_constants(mat)
+
+    def f(s1, s2, s3):
+        p = (s1 + s2 + s3) / 3
+        q = np.sqrt(0.5 * ((s1 - s2) ** 2 + (s2 - s3) ** 2 + (s3 - s1) ** 2))
+        return q + alpha * p - k
+
+    assert abs(f(-FC, 0, 0)) < 1e-9 * FC
+    if calibration == "tension":
+        assert abs(f(mat["tensile_strength"], 0, 0)) < 1e-9 * FC
+    else:
+        assert abs(f(-1.16 * FC, -1.16 * FC, 0)) < 1e-9 * FC
+
+
+@pytest.mark.parametrize("rate", [1e-5, 10.0])
+@pytest.mark.parametrize("spacing", [0.01, 0.02])
+def test_uniaxial_tension_peak_softening_and_fracture_energy(rate, spacing):
+    # reference: peak f_t (x TDIF with rates on) within 2 %; then linear softening to zero over
+    # the crack band, dissipating G_f per unit crack area: int sigma d eps * h = G_f within 5 %
+    # at two spacings (acceptance)
+    mat = concrete(rate_effects={"compression": False, "tension": rate > 1})
+    ds = drive(mat, [uniaxial(rate, 0.02, 4000)], spacing=spacing)
+    s, e = ds.stress.values[:, 0, 0], ds.strain.values[:, 0, 0]
+    ft = mat["tensile_strength"] * (float(tension_dif(rate, 42.0)) if rate > 1 else 1.0)
+    assert abs(s.max() / ft - 1) < 0.02
+    assert s[-1] < 1e-3 * ft  # fully softened
+    k = np.argmax(s)
+    assert (np.diff(s[k:]) <= 1e-9 * ft).all()  # monotone softening after the peak
+    energy = np.trapezoid(s, e) * spacing
+    assert abs(energy / mat["fracture_energy"] - 1) < 0.05
+    # the model's own dissipation bookkeeping agrees (1 %)
+    assert abs(float(ds.damage_dissipation[-1]) * spacing / mat["fracture_energy"] - 1) < 0.01
+
+
+def test_hydrostatic_compression_follows_the_cap():
+    # reference: the plane cap of eqs. (9)-(10): yield at -I1 = h'/2 = 1.25 f'c, then
+    # -I1 = h' / (1 + exp(ev_p)) with h' = 2.5 f'c along the hardening path. Tolerance 1e-6.
+    ds = drive(concrete(rate_effects=NO_RATE), [hydrostatic(1e-5, -0.02, 400)])
+    i1 = np.trace(ds.stress.values, axis1=1, axis2=2)
+    ev = ds.volumetric_plastic_strain.values
+    first = np.argmax(ev < 0)
+    assert abs(-i1[first] / (1.25 * FC) - 1) < 1e-3
+    plastic = ev < 0
+    assert_allclose(-i1[plastic], 2.5 * FC / (1 + np.exp(ev[plastic])), rtol=1e-6)
+    assert (np.abs(ds.stress.values - i1[:, None, None] / 3 * np.eye(3)) < 1e-6 * FC).all()
+
+
+def test_cap_strain_scale_speeds_up_hardening():
+    # the cap's hardening with scale c: -I1 = h' / (1 + exp(c ev_p)) (model-notes: scale = 1 as
+    # printed is very slow; a larger c hardens faster)
+    ds = drive(concrete(rate_effects=NO_RATE, cap_strain_scale=50.0), [hydrostatic(1e-5, -0.02, 400)])
+    i1 = np.trace(ds.stress.values, axis1=1, axis2=2)
+    ev = ds.volumetric_plastic_strain.values
+    assert_allclose(-i1[ev < 0], 2.5 * FC / (1 + np.exp(50.0 * ev[ev < 0])), rtol=1e-6)
+    assert -i1[-1] > 1.6 * FC
+
+
+def random_paths(seed, n=6, compressive=True):
+    """Random four-segment velocity-gradient paths (1 s each): a random deviatoric part and,
+    when ``compressive``, a volumetric compression of 1-4e-3 per segment (enough to reach
+    both DP and the cap), with spin; segments may also unload."""
+    rng = np.random.default_rng(seed)
+    for _ in range(n):
+        segs = []
+        for _ in range(4):
+            A = rng.normal(size=(3, 3))
+            dev = 0.5 * (A + A.T)
+            dev -= np.trace(dev) / 3 * np.eye(3)
+            L = 1.5e-3 * dev + 0.2e-3 * (A - A.T)
+            if compressive:
+                L -= rng.uniform(-0.5, 1.5) * 1e-3 * np.eye(3)
+            segs.append({"L": L, "duration": 1.0, "steps": 100})
+        yield segs
+
+
+def test_returned_stresses_satisfy_yield_conditions():
+    # every returned effective stress lies inside DP (compression side) and the cap, within
+    # 1e-6 f'c (round-off of the closed-form returns; the cap solve is to 1e-12 h')
+    mat = concrete(rate_effects=NO_RATE)
+    alpha, k = drucker_prager_constants(mat)
+    on_dp = on_cap = 0
+    for segs in random_paths(3):
+        ds = drive(mat, segs, spacing=0.01)
+        # plasticity acts on the effective (undamaged) stress; DP on its compression side
+        s = ds.effective_stress.values
+        i1 = np.trace(s, axis1=1, axis2=2)
+        dev = s - i1[:, None, None] / 3 * np.eye(3)
+        q = np.sqrt(1.5 * (dev ** 2).sum(axis=(1, 2)))
+        comp = i1 < 0
+        f_dp = q[comp] + alpha * i1[comp] / 3 - k
+        f_cap = -i1 - 2.5 * FC / (1 + np.exp(ds.volumetric_plastic_strain.values))
+        assert (f_dp <= 1e-6 * FC).all()
+        assert (f_cap <= 1e-6 * FC).all()
+        on_dp += int((np.abs(f_dp) < 1e-6 * FC).sum())
+        on_cap += int((np.abs(f_cap) < 1e-6 * FC).sum())
+    # the paths really load both surfaces
+    assert on_dp > 50 and on_cap > 50, (on_dp, on_cap)
+
+
+def test_damage_never_decreases():
+    # along random tension-shear paths with unloading the damage grows but never heals
+    mat = concrete()
+    grew = 0
+    for segs in random_paths(7, compressive=False):
+        ds = drive(mat, segs, spacing=0.01)
+        assert (np.diff(ds.damage.values, axis=0) >= 0).all()
+        grew += int(ds.damage.values[-1].max() > 0.1)
+    assert grew >= 3
+
+
+def test_unloading_is_elastic():
+    # after loading into DP plasticity in compression, a small unloading step changes the
+    # stress by C : d eps (isotropic elasticity) and adds no plastic strain (1e-9 relative)
+    mat = concrete(rate_effects=NO_RATE)
+    load = drive(mat, [uniaxial(1e-5, -0.004, 400)])
+    assert float(load.equivalent_plastic_strain[-1]) == 0.0 and np.abs(load.plastic_strain[-1]).max() > 0
+    E, nu = mat["youngs_modulus"], mat["poisson_ratio"]
+    st = _state_after(load)
+    tab = MaterialTable.build([mat], np.zeros(1, dtype=np.int64), 0.01)
+    L = np.diag([1e-5, 0, 0])  # unload: axial strain rate reversed, lateral strains fixed
+    new, st2, _ = _solve_step(int(tab.model[0]), tab.params[0], st, load.stress.values[-1], L, [], 1.0, E, nu)
+    G, lam = E / (2 * (1 + nu)), E * nu / ((1 + nu) * (1 - 2 * nu))
+    expected = load.stress.values[-1] + 2 * G * L + lam * np.trace(L) * np.eye(3)
+    assert_allclose(new, expected, rtol=1e-9, atol=1e-6)
+    assert_allclose(st2[S_EPSP:S_EPSP + 9], st[S_EPSP:S_EPSP + 9], rtol=0, atol=0)
+
+
+# --- steel ---------------------------------------------------------------------------------
+@pytest.mark.parametrize("rate", [1e-5, 1.0, 10.0])
+def test_steel_yields_at_fy_times_sdif(rate):
+    # reference: von Mises in uniaxial stress yields at f_y x SDIF (eq. 16); with H = 0 the
+    # plateau is flat. Tolerance 0.5 %.
+    ds = drive(STEEL_D16, [uniaxial(rate, 0.02, 400)])
+    s = ds.stress.values[:, 0, 0]
+    assert abs(s[-1] / (426e6 * float(steel_dif(rate, 426e6))) - 1) < 0.005
+
+
+def test_steel_hardening_slope_and_fracture():
+    # linear hardening: d sigma / d eps_p = H in uniaxial stress (1e-6); beyond the fracture
+    # strain the point carries no stress
+    H = 2e9
+    mat = {**STEEL_D16, "hardening_modulus": H, "fracture_strain": 0.05, "rate_effects": {"yield": False}}
+    ds = drive(mat, [uniaxial(1e-5, 0.08, 800)])
+    s, ep = ds.stress.values[:, 0, 0], ds.equivalent_plastic_strain.values
+    plastic = (ep > 1e-3) & (ep < 0.045)
+    slope = np.polyfit(ep[plastic], s[plastic], 1)[0]
+    assert abs(slope / H - 1) < 1e-6
+    assert s[-1] == 0.0 and ep[-1] > 0.05
+
+
+def test_rigid_rotation_changes_no_invariant():
+    # objectivity: a pure spin rotates the stress, sigma(t) = R sigma0 R^T with R = exp(W t),
+    # and leaves its invariants unchanged (Hughes-Winget rotation: exact to round-off; the
+    # rotation angle is second-order accurate, 1e-6 over a quarter turn in 1000 steps)
+    from scipy.linalg import expm
+
+    for mat in (STEEL_D16, concrete(rate_effects=NO_RATE)):
+        pre = drive(mat, [uniaxial(1e-5, -3e-4, 50)])
+        s0 = pre.stress.values[-1]
+        w = np.pi / 2
+        W = np.array([[0, -w, 0], [w, 0, 0], [0, 0, 0]])
+        ds = drive(mat, [{"L": W, "duration": 1.0, "steps": 1000}], state=_state_after(pre), stress=s0)
+        s1 = ds.stress.values[-1]
+        R = expm(W)
+        scale = np.abs(s0).max()
+        assert_allclose(s1, R @ s0 @ R.T, atol=1e-6 * scale)
+        # principal values (all invariants) unchanged to round-off
+        assert_allclose(np.linalg.eigvalsh(s1), np.linalg.eigvalsh(s0), atol=1e-9 * scale)
+
+
+def _state_after(ds):
+    """A material state row holding the end state of a material-point history."""
+    st = np.zeros(NSTATE)
+    st[S_FRAME:S_FRAME + 9] = np.eye(3).ravel()
+    st[S_SEFF:S_SEFF + 9] = ds.stress.values[-1].ravel()
+    st[S_EPSP:S_EPSP + 9] = ds.plastic_strain.values[-1].ravel()
+    st[S_EVP] = float(ds.volumetric_plastic_strain[-1])
+    st[S_EQPS] = float(ds.equivalent_plastic_strain[-1])
+    return st
+
+
+# --- validation ----------------------------------------------------------------------------
+@pytest.mark.parametrize("mat,expect", [
+    ({**CONCRETE, "tensile_strength": 50e6}, ["'material.tensile_strength' = 50000000.0", "below"]),
+    ({**CONCRETE, "fracture_energy": -10.0}, ["'material.fracture_energy' = -10.0", "must be > 0"]),
+    ({**CONCRETE, "poisson_ratio": 0.5}, ["'material.poisson_ratio' = 0.5", "must be < 0.5"]),
+    ({**CONCRETE, "yield_strength": 4e8}, ["['yield_strength']", "not used by model 'concrete'"]),
+    ({"model": "steel", "density": 7850.0, "youngs_modulus": 2e11, "poisson_ratio": 0.3},
+     ["lacks required", "yield_strength"]),
+    ({**CONCRETE, "rate_effects": {"yield": True}}, ["['yield']", "rate_effects"]),
+])
+def test_impossible_material_values_are_rejected(mat, expect):
+    with pytest.raises(ConfigError) as err:
+        drive(mat, [uniaxial(1e-5, -1e-3, 2)])
+    for text in expect:
+        assert text in str(err.value)
+
+
+def test_crack_band_snap_back_is_rejected():
+    # a crack band wider than 2 G_f E / f_t^2 would need a snap-back: refused, naming the key
+    with pytest.raises(ConfigError, match="geometry.spacing"):
+        drive({**CONCRETE, "fracture_energy": 1.0}, [uniaxial(1e-5, 1e-3, 2)], spacing=0.5)

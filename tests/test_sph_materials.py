@@ -1,0 +1,89 @@
+"""The material models inside the SPH loop: quasi-static uniaxial tests of a block."""
+
+import numpy as np
+import pytest
+
+from sphrc.dif import compression_dif
+from sphrc.simulation import Simulation
+
+FC = 42e6
+
+
+def compressed_cube(material, rate, strain, n=6, dx=0.01):
+    """One eighth of a cube (three symmetry planes = frictionless rollers) compressed along z
+    by the top particle layer moving at rate * height; lateral faces free. Returns the
+    history of the mean axial stress and mean von Mises stress of the particles away from
+    the loading layer (the driven layer and the one below carry the one-sided boundary
+    stresses of the platen, as in a laboratory test one measures away from it)."""
+    H = n * dx
+    case = {
+        "geometry": {"lower": [0, 0, 0], "upper": [H, H, H], "spacing": dx},
+        "material": material,
+        "symmetry": {"x": 0.0, "y": 0.0, "z": 0.0},
+        "fixed": [{"lower": [0, 0, H - dx], "upper": [H, H, H], "velocity": [None, None, -rate * H]}],
+        "time": {"end": strain / rate, "output_interval": strain / rate},
+    }
+    sim = Simulation(case)
+    away = sim.particles.X[:, 2] < H - 2 * dx
+    axial, mises = [], []
+    while sim.time < strain / rate:
+        sim.step()
+        s = sim.particles.stress[away]
+        dev = s - np.trace(s, axis1=1, axis2=2)[:, None, None] / 3 * np.eye(3)
+        axial.append(s[:, 2, 2].mean())
+        mises.append(np.sqrt(1.5 * (dev ** 2).sum(axis=(1, 2))).mean())
+    sim.record()
+    return np.array(axial), np.array(mises), sim
+
+
+@pytest.fixture(scope="module")
+def concrete_peaks():
+    out = {}
+    for rates_on in (False, True):
+        mat = {"model": "concrete", "compressive_strength": FC,
+               "rate_effects": {"compression": rates_on, "tension": rates_on}}
+        axial, _, sim = compressed_cube(mat, 10.0, 0.004)
+        assert np.isfinite(sim.particles.stress).all()
+        out[rates_on] = -axial.min()
+        out[("history", rates_on)] = sim.history.to_dataset()
+    return out
+
+
+def test_concrete_cube_peak_is_fc(concrete_peaks):
+    # reference: uniaxial compressive strength f'c, loaded at 10/s (about 25 wave transits to
+    # the peak, so inertia is small). Tolerance 5 %: unlike a uniform material point, the
+    # block's dilatant (associative DP) flow is non-uniform, so some particles crack laterally
+    # (damage up to 0.7, like splitting in a cylinder test); measured peak 0.973 f'c.
+    assert abs(concrete_peaks[False] / FC - 1) < 0.05
+
+
+def test_concrete_cube_rate_effect_is_cdif(concrete_peaks):
+    # reference: with rate effects on, the strength scales by CDIF at the applied 10/s
+    # (eq. 14: 1.4297); the ratio of the two peaks removes the block effects. Tolerance 2 %.
+    ratio = concrete_peaks[True] / concrete_peaks[False]
+    assert abs(ratio / float(compression_dif(10.0, 42.0)) - 1) < 0.02
+
+
+def test_steel_block_yields_at_fy():
+    # reference: von Mises plasticity without hardening: on the plateau the equivalent stress
+    # is f_y (rates off); tolerance 1 %. The axial stress is within 3 % of f_y (the roller
+    # planes and the platen leave a small lateral stress).
+    mat = {"model": "steel", "density": 7850.0, "youngs_modulus": 2e11, "poisson_ratio": 0.3,
+           "yield_strength": 426e6, "hardening_modulus": 0.0, "fracture_strain": 0.2,
+           "rate_effects": {"yield": False}}
+    axial, mises, _ = compressed_cube(mat, 10.0, 0.006)
+    assert abs(mises[-20:].mean() / 426e6 - 1) < 0.01
+    assert abs(-axial[-20:].mean() / 426e6 - 1) < 0.03
+
+
+def test_energy_balance_with_crushing_and_cracking(concrete_peaks):
+    # reference: work of the platen = kinetic + internal energy (elastic, plastic, damage);
+    # the balance error stays below 1 % of the platen work (trapezoidal work integration).
+    ds = concrete_peaks[("history", False)]
+    w = float(ds.boundary_work[-1])
+    assert w > 0
+    assert abs(float(ds.energy_error[-1])) < 0.01 * w
+    # the dissipation is real: plastic work and damage dissipation are both positive and
+    # together below the internal energy
+    assert float(ds.plastic_work[-1]) > 0 and float(ds.damage_dissipation[-1]) > 0
+    assert float(ds.plastic_work[-1] + ds.damage_dissipation[-1]) < float(ds.internal_energy[-1])
