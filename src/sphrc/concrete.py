@@ -173,16 +173,13 @@ def _concrete_update(prm, st, sig, D, Q, rate, dt, out):
             for b in range(3):
                 out[a, b] = new[a, b]
         return
-    # effective stress in the crack frame
+    # effective stress in the crack frame: loc = frame sigma_eff frame^T
     loc = np.empty((3, 3))
-    for a in range(3):
-        for b in range(3):
-            s = 0.0
-            for c in range(3):
-                for e in range(3):
-                    s += frame[a, c] * new[c, e] * frame[b, e]
-            loc[a, b] = s
+    _rotate(new, frame, loc)
     e_cr = ft / E
+    # the config rejects crack bands beyond the static snap-back limit; a large TDIF could still
+    # push e_u below e_cr (at 2.4 x f_t for h > 0.28 m with the default concrete): then the
+    # softening is as steep as it can be and dissipates less than G_f
     e_u = max(2.0 * prm[P_GF] / (ft * prm[P_HBAND]), 1.0000001 * e_cr)
     phi = np.empty(3)
     wd = 0.0
@@ -202,10 +199,4 @@ def _concrete_update(prm, st, sig, D, Q, rate, dt, out):
                 loc[a, b] *= phi[a] * phi[b]
             elif loc[a, a] > 0.0:  # an open crack carries (1 - d) of the normal stress
                 loc[a, a] *= phi[a] * phi[a]
-    for a in range(3):  # back to the global frame: Q^T loc Q
-        for b in range(3):
-            s = 0.0
-            for c in range(3):
-                for e in range(3):
-                    s += frame[c, a] * loc[c, e] * frame[e, b]
-            out[a, b] = s
+    _rotate(loc, frame.T.copy(), out)  # back to the global frame: frame^T loc frame
