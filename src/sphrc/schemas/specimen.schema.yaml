@@ -1,0 +1,65 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: sphrc RC beam specimen
+description: "A simply supported RC beam for the drop-weight test. Coordinates: x along the beam from mid-span, y across the width from the mid-plane, z up from the bottom face. SI units."
+type: object
+additionalProperties: false
+required: [name, length, span, depth, width, longitudinal_bars, stirrups, supports, striker]
+properties:
+  name: {type: string, description: "Specimen name, e.g. S1616."}
+  length: {type: number, exclusiveMinimum: 0, description: "Overall beam length, m."}
+  span: {type: number, exclusiveMinimum: 0, description: "Clear span between the support axes, m."}
+  depth: {type: number, exclusiveMinimum: 0, description: "Section depth, m."}
+  width: {type: number, exclusiveMinimum: 0, description: "Section width, m."}
+  concrete: {type: string, default: concrete, description: "Name of the concrete in the materials file."}
+  end_cover:
+    type: number
+    minimum: 0
+    default: 0.025
+    description: "Distance from each beam end to the ends of the longitudinal bars, m."
+  longitudinal_bars:
+    type: array
+    minItems: 1
+    description: Layers of longitudinal bars.
+    items:
+      type: object
+      additionalProperties: false
+      required: [face, count, size, axis_depth]
+      properties:
+        face: {type: string, enum: [top, bottom], description: "Face the layer is near."}
+        count: {type: integer, minimum: 1, description: "Number of bars in the layer."}
+        size: {type: string, enum: [D10, D13, D16, D22], description: "JIS bar size."}
+        material: {type: string, description: "Steel in the materials file (default: the bar size)."}
+        axis_depth: {type: number, exclusiveMinimum: 0, description: "Distance of the bar axes from that face, m."}
+        side_axis: {type: number, exclusiveMinimum: 0, description: "Distance of the outer bar axes from the side faces, m (default: axis_depth)."}
+  stirrups:
+    type: object
+    additionalProperties: false
+    required: [size, spacing]
+    description: Closed rectangular hoops normal to the beam axis.
+    properties:
+      size: {type: string, enum: [D10, D13, D16, D22], description: "JIS bar size."}
+      material: {type: string, description: "Steel in the materials file (default: the bar size)."}
+      spacing: {type: number, exclusiveMinimum: 0, description: "Centre-to-centre spacing along the beam, m."}
+      axis_cover: {type: number, exclusiveMinimum: 0, default: 0.03, description: "Distance of the hoop axis from the faces, m."}
+      first: {type: number, minimum: 0, description: "x of the first hoop from mid-span, m (default: half a spacing)."}
+  supports:
+    type: object
+    additionalProperties: false
+    description: Rigid roller supports at x = +-span/2 under the beam.
+    properties:
+      radius: {type: number, exclusiveMinimum: 0, default: 0.025, description: "Radius of the rigid support cylinders, m."}
+      uplift_restraint: {type: boolean, default: true, description: "A second cylinder on the top face holds the beam down."}
+      friction: {type: number, minimum: 0, default: 0.0, description: "Coulomb friction coefficient of the supports."}
+  striker:
+    type: object
+    additionalProperties: false
+    required: [mass, tip_radius]
+    description: The drop weight, a rigid body with a hemispherical tip.
+    properties:
+      mass: {type: number, exclusiveMinimum: 0, description: "Mass of the whole striker, kg."}
+      tip_radius: {type: number, exclusiveMinimum: 0, description: "Radius of the hemispherical tip, m."}
+  provenance:
+    type: object
+    default: {}
+    description: "Source of each value (key path -> text); values not verified against the test report are marked UNVERIFIED."
+    additionalProperties: {type: string}

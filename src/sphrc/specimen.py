@@ -1,0 +1,216 @@
+"""RC beam specimens: validated specimen data and the particle generator.
+
+Concrete fills the modelled part of the beam on a cell-centred lattice fitted to the box
+(spacings within the nominal dx per axis). Reinforcement is thinner than any practical
+particle spacing, so each bar and each stirrup leg is a line of steel particles on its design
+axis, spaced ~dx along it, each with volume A ds (A the nominal bar area). A bar's
+cross-sectional area, axial stiffness E A and yield force f_y A are therefore exact at every
+spacing, and its axis sits exactly at the design position. The bars share neighbours with the
+concrete, so the bond is perfect. The steel volume is taken out of the surrounding concrete
+(kernel-weighted), so the total mass is right.
+
+Model extents (x along the beam from mid-span, y across from the mid-plane, z up):
+quarter x >= 0, y >= 0 (symmetry planes x = 0, y = 0); half x >= 0 (plane x = 0); full.
+"""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .config import ConfigError, check_material, load_schema, load_yaml, validate
+from .neighbours import build_neighbours
+from .rebar import bar_area
+
+MODELS = ("quarter", "half", "full")
+CONCRETE_KIND, BAR_KIND, STIRRUP_KIND = 0, 1, 2
+
+
+def load_specimen(path_or_dict):
+    """Read and validate a specimen file (schemas/specimen.schema.yaml)."""
+    spec = load_yaml(path_or_dict) if not isinstance(path_or_dict, dict) else dict(path_or_dict)
+    validate(spec, load_schema("specimen"))
+    if spec["span"] >= spec["length"]:
+        raise ConfigError(f"config key 'span' = {spec['span']} is not allowed: must be below "
+                          f"length = {spec['length']}")
+    for n, layer in enumerate(spec["longitudinal_bars"]):
+        layer.setdefault("side_axis", layer["axis_depth"])
+        layer.setdefault("material", layer["size"])
+        if layer["count"] > 1 and 2 * layer["side_axis"] >= spec["width"]:
+            raise ConfigError(f"config key 'longitudinal_bars.{n}.side_axis' = {layer['side_axis']} "
+                              f"is not allowed: must be below width / 2 = {spec['width'] / 2}")
+    st = spec["stirrups"]
+    st.setdefault("material", st["size"])
+    st.setdefault("first", st["spacing"] / 2)
+    return spec
+
+
+@dataclass
+class SpecimenModel:
+    """Particles of a specimen model and what they represent."""
+
+    spec: dict
+    model: str
+    spacing: float
+    X: np.ndarray  # (N, 3) m
+    vol: np.ndarray  # (N,) m^3
+    material: np.ndarray  # (N,) int32 index into ``materials``
+    kind: np.ndarray  # (N,) 0 concrete, 1 longitudinal bar, 2 stirrup
+    bar: np.ndarray  # (N,) index into ``bars`` (-1: concrete)
+    materials: list  # validated material dicts
+    material_names: list
+    bars: list = field(default_factory=list)  # dicts: name, size, area, y, z, length, material
+    planes: np.ndarray = field(default_factory=lambda: np.full(3, np.nan))
+
+    @property
+    def rho0(self):
+        return np.array([m["density"] for m in self.materials])[self.material]
+
+    @property
+    def mass(self):
+        return self.rho0 * self.vol
+
+    def nominal_mass(self):
+        """Geometry x density of the modelled part: concrete box less steel, plus steel."""
+        lo, hi = model_box(self.spec, self.model)
+        steel = sum(b["area"] * b["length"] * self.materials[b["material"]]["density"] for b in self.bars)
+        v_steel = sum(b["area"] * b["length"] for b in self.bars)
+        rho_c = self.materials[0]["density"]
+        return (np.prod(hi - lo) - v_steel) * rho_c + steel
+
+    def summary(self):
+        """Lines: particle counts per material, steel area per bar, mass against nominal."""
+        lines = [f"{self.spec['name']} {self.model} model at dx = {self.spacing * 1e3:g} mm: "
+                 f"{len(self.X)} particles"]
+        for k, name in enumerate(self.material_names):
+            lines.append(f"  {name:10s} {int((self.material == k).sum()):8d} particles")
+        for b_id, b in enumerate(self.bars):
+            if b["kind"] != BAR_KIND:
+                continue
+            sel = self.bar == b_id
+            area = self.vol[sel].sum() / b["length"]
+            lines.append(f"  bar {b['name']:18s} {b['size']}: area {area * 1e6:7.2f} mm^2 "
+                         f"(nominal {b['area'] * 1e6:.2f}), axis y = {b['y'] * 1e3:.1f} mm, z = {b['z'] * 1e3:.1f} mm")
+        m, m0 = self.mass.sum(), self.nominal_mass()
+        lines.append(f"  mass {m:.3f} kg (nominal {m0:.3f} kg, {100 * (m / m0 - 1):+.3f} %)")
+        return lines
+
+
+def model_box(spec, model):
+    """Lower and upper corner of the modelled part of the beam."""
+    L, b, d = spec["length"], spec["width"], spec["depth"]
+    if model not in MODELS:
+        raise ConfigError(f"config key 'model' = {model!r} is not allowed: must be one of {list(MODELS)}")
+    lo = np.array([0.0 if model != "full" else -L / 2, 0.0 if model == "quarter" else -b / 2, 0.0])
+    return lo, np.array([L / 2, b / 2, d])
+
+
+def fitted_lattice(lower, upper, dx):
+    """Cell-centred lattice filling [lower, upper] with per-axis spacings closest to dx."""
+    counts = np.maximum(np.rint((upper - lower) / dx).astype(int), 1)
+    steps = (upper - lower) / counts
+    axes = [lower[k] + (np.arange(counts[k]) + 0.5) * steps[k] for k in range(3)]
+    grid = np.meshgrid(*axes, indexing="ij")
+    return np.stack([g.ravel() for g in grid], axis=1), float(np.prod(steps))
+
+
+def _line(p0, p1, dx):
+    """Cell-centred points on the segment p0-p1, spacing ~dx; returns (points, ds)."""
+    length = np.linalg.norm(p1 - p0)
+    n = max(int(np.rint(length / dx)), 1)
+    t = (np.arange(n) + 0.5) / n
+    return p0 + t[:, None] * (p1 - p0), length / n
+
+
+def build_specimen(spec, materials, spacing, model="quarter", h_ratio=1.2):
+    """Particles of ``spec`` at ``spacing`` for the ``model`` extent; ``materials`` maps names to
+    material dicts (config/materials.yaml)."""
+    spec = load_specimen(spec)
+    lo, hi = model_box(spec, model)
+    names = [spec["concrete"]]
+    steels = [layer["material"] for layer in spec["longitudinal_bars"]] + [spec["stirrups"]["material"]]
+    for name in steels:
+        if name not in names:
+            names.append(name)
+    mats = []
+    for name in names:
+        if name not in materials:
+            raise ConfigError(f"material {name!r} named by specimen {spec['name']} is not in the "
+                              f"materials file; it has {sorted(materials)}")
+        mats.append(check_material(dict(materials[name]), where=f"materials.{name}", spacing=spacing))
+    if mats[0]["model"] != "concrete":
+        raise ConfigError(f"specimen key 'concrete' = {names[0]!r} is not a concrete material")
+
+    Xc, vc = fitted_lattice(lo, hi, spacing)
+    parts_X, parts_v, parts_m, parts_k, parts_b = [Xc], [np.full(len(Xc), vc)], [np.zeros(len(Xc), int)], \
+        [np.zeros(len(Xc), int)], [np.full(len(Xc), -1)]
+    bars = []
+
+    def add(points, ds, area, kind, mat_name, info):
+        keep = np.all((points >= lo - 1e-12) & (points <= hi + 1e-12), axis=1)
+        if not keep.any():
+            return
+        bars.append({**info, "area": area, "kind": kind, "material": names.index(mat_name),
+                     "length": ds * int(keep.sum())})
+        parts_X.append(points[keep])
+        parts_v.append(np.full(int(keep.sum()), area * ds))
+        parts_m.append(np.full(int(keep.sum()), names.index(mat_name)))
+        parts_k.append(np.full(int(keep.sum()), kind))
+        parts_b.append(np.full(int(keep.sum()), len(bars) - 1))
+
+    L, b, d = spec["length"], spec["width"], spec["depth"]
+    x_end = L / 2 - spec["end_cover"]
+    x0 = 0.0 if model != "full" else -x_end
+    for n, layer in enumerate(spec["longitudinal_bars"]):
+        z = d - layer["axis_depth"] if layer["face"] == "top" else layer["axis_depth"]
+        ys = [0.0] if layer["count"] == 1 else np.linspace(-b / 2 + layer["side_axis"], b / 2 - layer["side_axis"], layer["count"])
+        for k, y in enumerate(ys):
+            if model == "quarter" and abs(y) < 1e-9:
+                raise ConfigError(f"longitudinal_bars.{n}: a bar on the mid-plane y = 0 cannot be cut "
+                                  "by the quarter model's symmetry plane; use model: half")
+            if model == "quarter" and y < 0:
+                continue
+            pts, ds = _line(np.array([x0, y, z]), np.array([x_end, y, z]), spacing)
+            add(pts, ds, bar_area(layer["size"]), BAR_KIND, layer["material"],
+                {"name": f"{layer['face']}-{k}", "size": layer["size"], "y": float(y), "z": z})
+    st = spec["stirrups"]
+    ac, a_st = st["axis_cover"], bar_area(st["size"])
+    ys, zs = b / 2 - ac, (ac, d - ac)
+    xs = np.arange(st["first"], x_end + 1e-12, st["spacing"])
+    xs = np.concatenate([-xs[::-1], xs]) if model == "full" else xs
+    for k, x in enumerate(xs):
+        legs = [((-ys, zs[0]), (ys, zs[0])), ((ys, zs[0]), (ys, zs[1])),
+                ((ys, zs[1]), (-ys, zs[1])), ((-ys, zs[1]), (-ys, zs[0]))]
+        if model == "quarter":
+            legs = [((0.0, zs[0]), (ys, zs[0])), ((ys, zs[0]), (ys, zs[1])), ((ys, zs[1]), (0.0, zs[1]))]
+        for leg, (p, q) in enumerate(legs):
+            pts, ds = _line(np.array([x, *p]), np.array([x, *q]), spacing)
+            add(pts, ds, a_st, STIRRUP_KIND, st["material"], {"name": f"stirrup-{k}-{leg}", "size": st["size"],
+                                                               "y": float(p[0]), "z": float(p[1])})
+
+    X = np.concatenate(parts_X)
+    vol = np.concatenate(parts_v)
+    kind = np.concatenate(parts_k)
+    _displace_concrete(X, vol, kind, h_ratio * spacing)
+    planes = np.array([0.0 if model != "full" else np.nan, 0.0 if model == "quarter" else np.nan, np.nan])
+    return SpecimenModel(spec, model, spacing, X, vol, np.concatenate(parts_m).astype(np.int32), kind,
+                         np.concatenate(parts_b), mats, names, bars, planes)
+
+
+def _displace_concrete(X, vol, kind, h):
+    """Take each steel particle's volume out of the concrete particles within its kernel
+    support, in equal shares (a bar can be wider than a particle spacing, so the share must
+    not pile up on the nearest particles)."""
+    nl = build_neighbours(X, h)
+    steel = np.nonzero(kind != CONCRETE_KIND)[0]
+    take = np.zeros(len(X))
+    for i in steel:
+        sl = slice(nl.offsets[i], nl.offsets[i + 1])
+        j = nl.j[sl]
+        w = (kind[j] == CONCRETE_KIND).astype(float)
+        take[j] += vol[i] * w / w.sum()
+    concrete = kind == CONCRETE_KIND
+    left = 1 - take[concrete] / vol[concrete]
+    if left.min() < 0.2:
+        raise ConfigError(f"the reinforcement displaces {100 * (1 - left.min()):.0f} % of a concrete "
+                          "particle: the spacing is too coarse for these bars")
+    vol[concrete] -= take[concrete]

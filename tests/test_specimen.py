@@ -1,0 +1,64 @@
+"""Specimen generator: reinforcement representation, positions and mass."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from sphrc.config import ConfigError, load_yaml
+from sphrc.rebar import bar_area
+from sphrc.specimen import BAR_KIND, build_specimen, load_specimen
+
+ROOT = Path(__file__).resolve().parents[1]
+MATERIALS = load_yaml(ROOT / "config" / "materials.yaml")["materials"]
+
+
+@pytest.mark.parametrize("name", ["S1616", "S1322"])
+@pytest.mark.parametrize("dx", [0.010, 0.015, 0.025])
+def test_bar_area_position_and_mass(name, dx):
+    # acceptance: steel area per bar within 2 % of nominal, bar axes at the design position
+    # within dx/4, total mass within 1 % of geometry x density, at dx = 10, 15, 25 mm
+    spec = load_specimen(ROOT / "config" / "specimens" / f"{name}.yaml")
+    m = build_specimen(spec, MATERIALS, dx, "quarter")
+    layers = {layer["face"]: layer for layer in spec["longitudinal_bars"]}
+    assert [b for b in m.bars if b["kind"] == BAR_KIND], "no bars generated"
+    bar_length = spec["length"] / 2 - spec["end_cover"]  # quarter model: mid-span to bar end
+    st = spec["stirrups"]
+    half_hoop = 2 * (spec["width"] / 2 - st["axis_cover"]) + spec["depth"] - 2 * st["axis_cover"]
+    hoops = {}
+    for b_id, b in enumerate(m.bars):
+        sel = m.bar == b_id
+        if b["kind"] == BAR_KIND:
+            layer = layers[b["name"].split("-")[0]]
+            assert abs(m.vol[sel].sum() / bar_length / bar_area(layer["size"]) - 1) < 0.02
+            z = spec["depth"] - layer["axis_depth"] if layer["face"] == "top" else layer["axis_depth"]
+            y = spec["width"] / 2 - layer["side_axis"]
+            assert np.abs(m.X[sel, 2] - z).max() < dx / 4 and np.abs(m.X[sel, 1] - y).max() < dx / 4
+            # yield force and axial stiffness follow from the area with the bar's own steel
+            assert m.materials[b["material"]]["yield_strength"] == MATERIALS[layer["size"]]["yield_strength"]
+        else:
+            hoop = b["name"].split("-")[1]
+            hoops[hoop] = hoops.get(hoop, 0.0) + m.vol[sel].sum()
+    assert hoops
+    for v in hoops.values():  # each hoop's steel: A x (half) perimeter
+        assert abs(v / (bar_area(st["size"]) * half_hoop) - 1) < 0.02
+    assert abs(m.mass.sum() / m.nominal_mass() - 1) < 0.01
+    assert (m.vol > 0).all()
+
+
+def test_quarter_half_full_masses_scale():
+    spec = load_specimen(ROOT / "config" / "specimens" / "S1616.yaml")
+    masses = {model: build_specimen(spec, MATERIALS, 0.025, model).mass.sum() for model in ("quarter", "half", "full")}
+    assert abs(masses["half"] / masses["quarter"] - 2) < 1e-3
+    assert abs(masses["full"] / masses["quarter"] - 4) < 1e-3
+    # the whole beam: 1.7 x 0.25 x 0.15 m of concrete at 2400 kg/m^3 plus the steel, ~155 kg
+    assert 150 < masses["full"] < 165
+
+
+def test_missing_material_and_bad_geometry_are_rejected():
+    spec = load_specimen(ROOT / "config" / "specimens" / "S1616.yaml")
+    with pytest.raises(ConfigError, match="'D16'"):
+        build_specimen(spec, {"concrete": MATERIALS["concrete"]}, 0.025)
+    bad = dict(spec, span=2.0)
+    with pytest.raises(ConfigError, match="'span' = 2.0"):
+        load_specimen(bad)
