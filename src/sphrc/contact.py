@@ -1,9 +1,10 @@
-"""Penalty contact between particles and rigid planes.
+"""Penalty contact between particles and rigid bodies (planes, cylinders, spheres).
 
-A particle of radius r_p = dx / 2 penetrating a rigid plane (point p, outward unit normal n)
-by d = r_p - (x - p) . n > 0 receives the force f = k d n with k = kappa E_i dx, i.e. a contact
-pressure kappa E d / dx on the particle's face area dx^2 (kappa: ``solver.contact_stiffness``).
-The force is conservative; its work is recorded so the energy balance stays closed.
+A particle of radius r_p = dx / 2 penetrating a rigid surface by d > 0 (plane: d = r_p -
+(x - p) . n; sphere or cylinder of radius R: d = R + r_p - distance to the centre or axis)
+receives the normal force f = k d n with k = kappa E_i dx, i.e. a contact pressure
+kappa E d / dx on the particle's face area dx^2 (kappa: ``solver.contact_stiffness``). The
+normal force is conservative; its work is recorded so the energy balance stays closed.
 """
 
 import numpy as np
@@ -33,8 +34,120 @@ def _plane_contact(x, E, spacing, point, normal, kappa, f_contact):
     return fx, fy, fz
 
 
-def plane_contact(particles, elastic_E, point, normal, kappa):
-    """Accumulate one plane's contact force into ``particles.f_contact``; returns (3,) total, N."""
-    return np.array(_plane_contact(particles.x, elastic_E, particles.spacing,
-                                   np.asarray(point, float), np.asarray(normal, float),
-                                   float(kappa), particles.f_contact))
+@njit(cache=True, parallel=True)
+def _sphere_contact(x, v, E, spacing, center, velocity, radius, kappa, f_contact):
+    """Penalty contact with a rigid sphere: d = R + r_p - |x - c|, f = k d n (n outward from
+    the centre); returns the total force on the particles."""
+    n = x.shape[0]
+    rp = 0.5 * spacing
+    fx = 0.0
+    fy = 0.0
+    fz = 0.0
+    for i in prange(n):
+        d0 = x[i, 0] - center[0]
+        d1 = x[i, 1] - center[1]
+        d2 = x[i, 2] - center[2]
+        r = np.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
+        pen = radius + rp - r
+        if pen > 0.0 and r > 0.0:
+            f = kappa * E[i] * spacing * pen / r
+            f_contact[i, 0] += f * d0
+            f_contact[i, 1] += f * d1
+            f_contact[i, 2] += f * d2
+            fx += f * d0
+            fy += f * d1
+            fz += f * d2
+    return fx, fy, fz
+
+
+@njit(cache=True, parallel=True)
+def _cylinder_contact(x, v, E, spacing, point, axis, radius, kappa, mu, v_slip, f_contact):
+    """Penalty contact with a fixed rigid cylinder (axis through ``point`` along unit ``axis``),
+    with regularised Coulomb friction |f_t| = mu f_n tanh(|v_t| / v_slip) against the sliding
+    velocity; returns the total force on the particles."""
+    n = x.shape[0]
+    rp = 0.5 * spacing
+    fx = 0.0
+    fy = 0.0
+    fz = 0.0
+    for i in prange(n):
+        d0 = x[i, 0] - point[0]
+        d1 = x[i, 1] - point[1]
+        d2 = x[i, 2] - point[2]
+        s = d0 * axis[0] + d1 * axis[1] + d2 * axis[2]
+        d0 -= s * axis[0]
+        d1 -= s * axis[1]
+        d2 -= s * axis[2]
+        r = np.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
+        pen = radius + rp - r
+        if pen > 0.0 and r > 0.0:
+            fn = kappa * E[i] * spacing * pen
+            n0, n1, n2 = d0 / r, d1 / r, d2 / r
+            g0, g1, g2 = fn * n0, fn * n1, fn * n2
+            if mu > 0.0:
+                vn = v[i, 0] * n0 + v[i, 1] * n1 + v[i, 2] * n2
+                t0, t1, t2 = v[i, 0] - vn * n0, v[i, 1] - vn * n1, v[i, 2] - vn * n2
+                vt = np.sqrt(t0 * t0 + t1 * t1 + t2 * t2)
+                if vt > 0.0:
+                    ft = mu * fn * np.tanh(vt / v_slip) / vt
+                    g0 -= ft * t0
+                    g1 -= ft * t1
+                    g2 -= ft * t2
+            f_contact[i, 0] += g0
+            f_contact[i, 1] += g1
+            f_contact[i, 2] += g2
+            fx += g0
+            fy += g1
+            fz += g2
+    return fx, fy, fz
+
+
+class RigidPlane:
+    """A fixed rigid plane (point, outward normal towards the body)."""
+
+    moving = False
+
+    def __init__(self, name, point, normal):
+        self.name = name
+        self.point = np.asarray(point, float)
+        self.normal = np.asarray(normal, float) / np.linalg.norm(normal)
+
+    def contact(self, particles, E, kappa):
+        return np.array(_plane_contact(particles.x, E, particles.spacing, self.point, self.normal,
+                                       float(kappa), particles.f_contact))
+
+
+class RigidCylinder:
+    """A fixed rigid cylinder (a support roller) with optional friction."""
+
+    moving = False
+
+    def __init__(self, name, point, axis, radius, friction=0.0, slip_velocity=1e-3):
+        self.name = name
+        self.point = np.asarray(point, float)
+        self.axis = np.asarray(axis, float) / np.linalg.norm(axis)
+        self.radius, self.friction, self.slip_velocity = float(radius), float(friction), float(slip_velocity)
+
+    def contact(self, particles, E, kappa):
+        p = particles
+        return np.array(_cylinder_contact(p.x, p.v, E, p.spacing, self.point, self.axis, self.radius,
+                                          float(kappa), self.friction, self.slip_velocity, p.f_contact))
+
+
+class RigidSphere:
+    """A moving rigid body whose contact surface is a sphere (the striker's hemispherical tip);
+    it moves under gravity and the reaction of the contact forces."""
+
+    moving = True
+
+    def __init__(self, name, center, radius, mass, velocity):
+        self.name = name
+        self.center = np.asarray(center, float)
+        self.radius, self.mass = float(radius), float(mass)
+        self.velocity = np.asarray(velocity, float)
+        self.start = self.center.copy()
+
+    def contact(self, particles, E, kappa):
+        p = particles
+        return np.array(_sphere_contact(p.x, p.v, E, p.spacing, self.center, self.velocity,
+                                        self.radius, float(kappa), p.f_contact))

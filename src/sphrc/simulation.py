@@ -17,7 +17,7 @@ from tqdm import tqdm
 
 from . import tlsph
 from .config import load_case
-from .contact import plane_contact
+from .contact import RigidPlane, RigidSphere
 from .history import History
 from .materials import MaterialTable
 from .neighbours import build_neighbours, reverse_pairs
@@ -47,49 +47,61 @@ def gradient_weights(particles, nl, h, planes, correction):
 
 
 class Simulation:
-    """One SPH run built from a validated case (see ``schemas/case.schema.yaml``)."""
+    """One SPH run built from a validated case (see ``schemas/case.schema.yaml``).
+
+    ``Simulation(case)`` fills the case's box with particles; other models (a drop-weight
+    specimen) hand their own particles to ``_setup``."""
 
     def __init__(self, case):
-        self.case = load_case(case)
-        c = self.case
-        geo, sol = c["geometry"], c["solver"]
+        self.case = c = load_case(case)
+        geo = c["geometry"]
         dx = float(geo["spacing"])
         X = box_lattice(geo["lower"], geo["upper"], dx)
         n = X.shape[0]
         mat = c["material"]
-        self.particles = p = Particles(X, np.full(n, dx ** 3), np.full(n, float(mat["density"])),
-                                       np.zeros(n, dtype=np.int32), dx)
-        self.materials = MaterialTable.build([mat], p.material, dx)
-        self.h = sol["smoothing_length_ratio"] * dx
-        self.planes = np.array([np.nan if c["symmetry"][a] is None else c["symmetry"][a] for a in "xyz"])
-        self._planes = np.nan_to_num(self.planes)
-        self.nl = build_neighbours(X, self.h, self.planes)
-        self.G, self.Gsum, self.Grev = gradient_weights(p, self.nl, self.h, self._planes,
-                                                        sol["gradient_correction"])
-        self.gravity = np.array(c["gravity"], dtype=float)
-        p.v[:] = c["initial_velocity"]
+        particles = Particles(X, np.full(n, dx ** 3), np.full(n, float(mat["density"])),
+                              np.zeros(n, dtype=np.int32), dx)
+        planes = np.array([np.nan if c["symmetry"][a] is None else c["symmetry"][a] for a in "xyz"])
+        rigid = [RigidPlane(w["name"], w["point"], w["normal"]) for w in c["walls"]]
+        rigid += [RigidSphere(b["name"], b["center"], b["radius"], b["mass"], b["velocity"]) for b in c["spheres"]]
+        self._setup(particles, [mat], planes, rigid, c["probes"])
+        particles.v[:] = c["initial_velocity"]
         for box in c["fixed"]:
             inside = np.all((X >= np.array(box["lower"]) - 1e-12) & (X <= np.array(box["upper"]) + 1e-12), axis=1)
             for k, vk in enumerate(box["velocity"]):
                 if vk is not None:
-                    p.bc_mask[inside, k] = True
-                    p.bc_velocity[inside, k] = vk
-                    p.v[inside, k] = vk
-        self.walls = [(w["name"], np.array(w["point"], float), np.array(w["normal"], float) / np.linalg.norm(w["normal"]))
-                      for w in c["walls"]]
-        self.probe_names = list(c["probes"])
-        self.probe_index = np.array([int(np.argmin(np.linalg.norm(X - np.array(pt), axis=1)))
-                                     for pt in c["probes"].values()], dtype=np.int64)
+                    particles.bc_mask[inside, k] = True
+                    particles.bc_velocity[inside, k] = vk
+                    particles.v[inside, k] = vk
+
+    def _setup(self, particles, materials, planes, rigid, probes):
+        """Neighbours, gradient weights, material table, rigid bodies and recorders; solver,
+        gravity and time settings come from ``self.case``."""
+        c, p = self.case, particles
+        sol = c["solver"]
+        self.particles = p
+        self.materials = MaterialTable.build(materials, p.material, p.spacing)
+        self.h = sol["smoothing_length_ratio"] * p.spacing
+        self.planes = np.asarray(planes, float)
+        self._planes = np.nan_to_num(self.planes)
+        self.nl = build_neighbours(p.X, self.h, self.planes)
+        self.G, self.Gsum, self.Grev = gradient_weights(p, self.nl, self.h, self._planes,
+                                                        sol["gradient_correction"])
+        self.gravity = np.array(c["gravity"], dtype=float)
+        self.rigid = rigid
+        self.probe_names = list(probes)
+        self.probe_index = np.array([int(np.argmin(np.linalg.norm(p.X - np.array(pt), axis=1)))
+                                     for pt in probes.values()], dtype=np.int64)
         self.time = 0.0
         self.step_count = 0
         self.dt = 0.0
         self._dt0 = None
         self.work = dict(hourglass_work=0.0, viscous_work=0.0, contact_work=0.0, gravity_work=0.0,
                          boundary_work=0.0)
-        self.wall_force = np.zeros((len(self.walls), 3))
-        self.wall_impulse = np.zeros((len(self.walls), 3))
-        self.f_stress = np.zeros((n, 3))
-        self.history = History(self.probe_names, [w[0] for w in self.walls])
+        self.wall_force = np.zeros((len(rigid), 3))
+        self.wall_impulse = np.zeros((len(rigid), 3))
+        self.f_stress = np.zeros((p.n, 3))
+        self.history = History(self.probe_names, [r.name for r in rigid])
         self._initial_energy = None  # set by start(), once the initial state is final
 
     def start(self):
@@ -108,8 +120,8 @@ class Simulation:
     def _compute_forces(self):
         p, nl, s, el = self.particles, self.nl, self.case["solver"], self.materials
         p.f_contact[:] = 0.0
-        for k, (_, point, normal) in enumerate(self.walls):
-            self.wall_force[k] = plane_contact(p, el.E, point, normal, s["contact_stiffness"])
+        for k, body in enumerate(self.rigid):
+            self.wall_force[k] = body.contact(p, el.E, s["contact_stiffness"])
         av = s["artificial_viscosity"]
         tlsph._forces(p.X, p.x, p.v, p.mass, p.vol, p.rho0, p.J, p.F, p.P, el.E, el.c, nl.offsets,
                       nl.j, nl.mirror, nl.w0, self.Grev, self.Gsum, self._planes, self.h,
@@ -117,9 +129,21 @@ class Simulation:
         tlsph._accelerate(p.mass, self.f_stress, p.f_hg, p.f_av, p.f_contact, self.gravity, p.a)
 
     def _power(self):
+        """Power of each recorded work; moving rigid bodies add the contact reaction and gravity
+        acting on them."""
         p = self.particles
-        return np.array(tlsph._work_rates(p.v, p.a, p.mass, self.gravity, p.f_hg, p.f_av, p.f_contact,
-                                          p.bc_mask))
+        pw = np.array(tlsph._work_rates(p.v, p.a, p.mass, self.gravity, p.f_hg, p.f_av, p.f_contact,
+                                        p.bc_mask))
+        for k, body in enumerate(self.rigid):
+            if body.moving:
+                pw[2] -= self.wall_force[k] @ body.velocity
+                pw[3] += body.mass * self.gravity @ body.velocity
+        return pw
+
+    def _kick_rigid(self, half_dt):
+        for k, body in enumerate(self.rigid):
+            if body.moving:
+                body.velocity = body.velocity + half_dt * (self.gravity - self.wall_force[k] / body.mass)
 
     def step(self):
         """Advance one time step."""
@@ -128,9 +152,13 @@ class Simulation:
         p, el = self.particles, self.materials
         dt = tlsph._stable_dt(p.v, el.c, self.h, self.case["solver"]["cfl"])
         tlsph._kick(p.v, p.a, 0.5 * dt, p.bc_mask, p.bc_velocity)
+        self._kick_rigid(0.5 * dt)
         p_old = self._power()
         force_old = self.wall_force.copy()
         tlsph._drift(p.X, p.u, p.x, p.v, dt)
+        for body in self.rigid:
+            if body.moving:
+                body.center = body.center + dt * body.velocity
         jmin = self._update_deformation()
         tlsph._stress_update(p.stress, p.L, p.F, p.J, p.vol, p.material, el.model, el.params, p.state,
                              dt, p.P, p.e_int)
@@ -140,6 +168,7 @@ class Simulation:
         for k, key in enumerate(self.work):
             self.work[key] += dw[k]
         tlsph._kick(p.v, p.a, 0.5 * dt, p.bc_mask, p.bc_velocity)
+        self._kick_rigid(0.5 * dt)
         self.dt = dt
         self.time += dt
         self.step_count += 1
@@ -164,8 +193,10 @@ class Simulation:
 
     # --- measurements --------------------------------------------------------------------
     def kinetic_energy(self):
+        """Kinetic energy of the particles and of the moving rigid bodies, J."""
         p = self.particles
-        return tlsph._kinetic_energy(p.mass, p.v)
+        rigid = sum(0.5 * b.mass * b.velocity @ b.velocity for b in self.rigid if b.moving)
+        return tlsph._kinetic_energy(p.mass, p.v) + rigid
 
     def energies(self):
         ek = self.kinetic_energy()

@@ -155,6 +155,20 @@ properties:
         name: {type: string, default: wall, description: "Name used in the output."}
         point: {type: array, items: {type: number}, minItems: 3, maxItems: 3, description: "A point on the plane, m."}
         normal: {type: array, items: {type: number}, minItems: 3, maxItems: 3, description: "Normal pointing towards the body (normalised on use)."}
+  spheres:
+    type: array
+    default: []
+    description: Moving rigid spheres (an impactor) with penalty contact, under gravity and the contact reaction.
+    items:
+      type: object
+      additionalProperties: false
+      required: [center, radius, mass]
+      properties:
+        name: {type: string, default: sphere, description: "Name used in the output."}
+        center: {type: array, items: {type: number}, minItems: 3, maxItems: 3, description: "Initial centre, m."}
+        radius: {type: number, exclusiveMinimum: 0, description: "Radius, m."}
+        mass: {type: number, exclusiveMinimum: 0, description: "Mass of the modelled part of the sphere (a quarter in a quarter model), kg."}
+        velocity: {type: array, items: {type: number}, minItems: 3, maxItems: 3, default: [0.0, 0.0, 0.0], description: "Initial velocity, m/s."}
   probes:
     type: object
     default: {}
