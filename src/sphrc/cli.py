@@ -12,24 +12,28 @@ def _run(args):
     from .output import provenance, write_netcdf
     from .simulation import InstabilityError, Simulation
 
+    from .config import load_yaml
+    from .impact import ImpactSimulation
+
     try:
-        sim = Simulation(args.case)
+        raw = load_yaml(args.case)
+        sim = ImpactSimulation(raw) if "specimen" in raw else Simulation(raw)
     except ConfigError as err:
         print(f"sphrc: invalid case {args.case}: {err}", file=sys.stderr)
         return 2
     p = sim.particles
     if not args.quiet:
-        print(f"sphrc: {sim.case['name']}: {p.n} particles, {sim.nl.pairs / p.n:.1f} neighbours per "
+        print(f"sphrc: {sim.case.get('name', 'case')}: {p.n} particles, {sim.nl.pairs / p.n:.1f} neighbours per "
               f"particle, {numba.get_num_threads()} threads", file=sys.stderr)
     status, code = "complete", 0
     try:
-        history = sim.run(progress=not args.quiet)
+        sim.run(progress=not args.quiet)
     except InstabilityError as err:
-        history, status, code = err.history, f"unstable: {err}", 3
+        status, code = f"unstable: {err}", 3
         print(f"sphrc: {err}; the history up to t = {err.time:.6e} s is kept in {args.output}",
               file=sys.stderr)
-    ds = history.to_dataset(sim.particle_fields())
-    ds.attrs.update(provenance(sim.case, title=f"sphrc run: {sim.case['name']}", status=status,
+    ds = sim.to_dataset()
+    ds.attrs.update(provenance(sim.case, title=f"sphrc run: {sim.case.get('name', 'case')}", status=status,
                                particles=p.n, steps=sim.step_count,
                                wall_time_s=round(getattr(sim, "wall_time", 0.0), 3)))
     write_netcdf(ds, args.output)

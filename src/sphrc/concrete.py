@@ -142,16 +142,15 @@ def _concrete_update(prm, st, sig, D, Q, rate, dt, out):
     # plastic strain increment C^-1 : (trial - new), plastic work with the returned stress
     i1 = new[0, 0] + new[1, 1] + new[2, 2]
     dev = (i1_tr - i1) / (3.0 * K)
-    wp = 0.0
+    deps_p = np.empty((3, 3))
     for a in range(3):
         for b in range(3):
             d = (tr[a, b] - new[a, b]) / (2.0 * G)
             if a == b:
                 d = (tr[a, b] - i1_tr / 3.0 - new[a, b] + i1 / 3.0) / (2.0 * G) + dev / 3.0
+            deps_p[a, b] = d
             st[S_EPSP + 3 * a + b] += d
-            wp += new[a, b] * d
     st[S_EVP] += dev
-    st[S_WP] += wp
     for a in range(3):
         for b in range(3):
             seff[a, b] = new[a, b]
@@ -172,6 +171,7 @@ def _concrete_update(prm, st, sig, D, Q, rate, dt, out):
         for a in range(3):
             for b in range(3):
                 out[a, b] = new[a, b]
+        st[S_WP] += _contract(new, deps_p)
         return
     # effective stress in the crack frame: loc = frame sigma_eff frame^T
     loc = np.empty((3, 3))
@@ -200,3 +200,14 @@ def _concrete_update(prm, st, sig, D, Q, rate, dt, out):
             elif loc[a, a] > 0.0:  # an open crack carries (1 - d) of the normal stress
                 loc[a, a] *= phi[a] * phi[a]
     _rotate(loc, frame.T.copy(), out)  # back to the global frame: frame^T loc frame
+    # plastic work with the stress the material actually carries (the degraded one)
+    st[S_WP] += _contract(out, deps_p)
+
+
+@njit(cache=True, inline="always")
+def _contract(a, b):
+    s = 0.0
+    for i in range(3):
+        for j in range(3):
+            s += a[i, j] * b[i, j]
+    return s

@@ -40,8 +40,11 @@ class History:
         self.probe_velocity = []
         self.wall_force = []
         self.wall_impulse = []
+        self.rigid_displacement = []
+        self.rigid_velocity = []
 
-    def append(self, time, scalars, probe_displacement, probe_velocity, wall_force, wall_impulse):
+    def append(self, time, scalars, probe_displacement, probe_velocity, wall_force, wall_impulse,
+               rigid_displacement, rigid_velocity):
         self.time.append(time)
         for k in SCALARS:
             self.scalars[k].append(scalars[k])
@@ -49,20 +52,23 @@ class History:
         self.probe_velocity.append(np.array(probe_velocity, dtype=float).reshape(-1, 3))
         self.wall_force.append(np.array(wall_force, dtype=float).reshape(-1, 3))
         self.wall_impulse.append(np.array(wall_impulse, dtype=float).reshape(-1, 3))
+        self.rigid_displacement.append(np.array(rigid_displacement, dtype=float).reshape(-1, 3))
+        self.rigid_velocity.append(np.array(rigid_velocity, dtype=float).reshape(-1, 3))
 
     def __len__(self):
         return len(self.time)
 
-    def to_dataset(self, fields=None):
+    def to_dataset(self, fields=None, scale=1.0):
         """The histories as a Dataset; ``fields`` (name -> (dims, array, attrs)) adds
-        per-particle fields on the dimension ``particle``."""
+        per-particle fields on the dimension ``particle``. Energies (J), forces (N) and
+        impulses are multiplied by ``scale`` (4 turns a quarter model into the whole beam)."""
         n = len(self.time)
         coords = {
             "time": ("time", np.array(self.time), {"units": "s", "long_name": "simulated time",
                                                    "standard_name": "time"}),
             "component": ("component", np.array(["x", "y", "z"]), {"long_name": "vector component"}),
             "probe": ("probe", np.array(self.probe_names, dtype=str), {"long_name": "probe name"}),
-            "wall": ("wall", np.array(self.wall_names, dtype=str), {"long_name": "rigid wall name"}),
+            "wall": ("wall", np.array(self.wall_names, dtype=str), {"long_name": "rigid body name"}),
         }
         data = {}
         for k, (units, long_name) in SCALARS.items():
@@ -77,9 +83,17 @@ class History:
         data["probe_velocity"] = (("time", "probe", "component"), stack(self.probe_velocity, np_),
                                   {"units": "m s-1", "long_name": "velocity of the particle nearest the probe"})
         data["wall_force"] = (("time", "wall", "component"), stack(self.wall_force, nw),
-                              {"units": "N", "long_name": "force exerted by the wall on the body"})
+                              {"units": "N", "long_name": "force exerted by the rigid body on the particles"})
         data["wall_impulse"] = (("time", "wall", "component"), stack(self.wall_impulse, nw),
                                 {"units": "N s", "long_name": "time integral of the wall force since t = 0"})
+        data["rigid_displacement"] = (("time", "wall", "component"), stack(self.rigid_displacement, nw),
+                                      {"units": "m", "long_name": "displacement of the rigid body (0 if fixed)"})
+        data["rigid_velocity"] = (("time", "wall", "component"), stack(self.rigid_velocity, nw),
+                                  {"units": "m s-1", "long_name": "velocity of the rigid body"})
+        if scale != 1.0:
+            for name, (dims, values, attrs) in list(data.items()):
+                if attrs["units"] in ("J", "N", "N s"):
+                    data[name] = (dims, values * scale, attrs)
         if fields:
             data.update(fields)
         return xr.Dataset(data, coords=coords)

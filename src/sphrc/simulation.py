@@ -220,8 +220,10 @@ class Simulation:
                     max_equivalent_plastic_strain=float(st[:, S_EQPS].max()),
                     min_volumetric_plastic_strain=float(st[:, S_EVP].min()))
         idx = self.probe_index
+        moving = [(b.center - b.start, b.velocity) if b.moving else (np.zeros(3), np.zeros(3))
+                  for b in self.rigid]
         self.history.append(self.time, scal, p.x[idx] - p.X[idx], p.v[idx], self.wall_force.copy(),
-                            self.wall_impulse.copy())
+                            self.wall_impulse.copy(), [m[0] for m in moving], [m[1] for m in moving])
 
     def particle_fields(self):
         """End-of-run per-particle fields (dimension ``particle``) for the output file."""
@@ -248,6 +250,10 @@ class Simulation:
             "strain_rate": v("particle", st[:, S_RATE], "s-1", "effective strain rate in the last step"),
             "failed": v("particle", st[:, S_FAILED], "1", "1 where the steel has fractured"),
         }
+
+    def to_dataset(self):
+        """Histories and end-of-run particle fields as one Dataset."""
+        return self.history.to_dataset(self.particle_fields())
 
     def run(self, progress=True):
         """Run to ``time.end``, recording every ``time.output_interval``; returns the History."""

@@ -1,0 +1,107 @@
+"""The drop-weight test: a specimen model, the striker, the supports and their measurements.
+
+The striker is a rigid body with a hemispherical tip (radius from the specimen) that starts
+``gap`` above the beam's top face at mid-span with v = sqrt(2 g H) downwards; in a quarter
+(half) model it carries a quarter (half) of the mass. Supports are rigid cylinders along y
+under the beam at x = +-span/2 (penalty contact, optional friction); with uplift restraint a
+second cylinder touches the top face above each support. Gravity acts on everything.
+
+Every force and energy written to the output is that of the whole beam: the modelled part's
+values times 4 (quarter) or 2 (half).
+"""
+
+import copy
+from pathlib import Path
+
+import numpy as np
+
+from .config import ConfigError, load_schema, load_yaml, validate
+from .contact import RigidCylinder, RigidSphere
+from .particles import Particles
+from .simulation import Simulation
+from .specimen import build_specimen, load_specimen
+
+FACTOR = {"quarter": 4, "half": 2, "full": 1}
+
+
+def load_impact_case(path_or_dict):
+    """Read and validate an impact case; the solver and time sections use the case schema."""
+    c = load_yaml(path_or_dict) if not isinstance(path_or_dict, dict) else copy.deepcopy(path_or_dict)
+    schema = load_schema("impact")
+    case_schema = load_schema("case")
+    schema["properties"]["solver"] = dict(case_schema["properties"]["solver"])
+    schema["properties"]["time"] = case_schema["properties"]["time"]
+    c.setdefault("solver", {}).setdefault("contact_stiffness", 10.0)
+    validate(c, schema)
+    if c["time"]["output_interval"] > c["time"]["end"]:
+        raise ConfigError(f"config key 'time.output_interval' = {c['time']['output_interval']} is not "
+                          f"allowed: must not exceed time.end = {c['time']['end']}")
+    for key in ("specimen", "materials"):
+        if not Path(c[key]).is_file():
+            raise ConfigError(f"config key '{key}' = {c[key]!r} is not allowed: no such file")
+    return c
+
+
+class ImpactSimulation(Simulation):
+    """A drop-weight run built from an impact case (schemas/impact.schema.yaml)."""
+
+    def __init__(self, case):
+        self.case = c = load_impact_case(case)
+        self.spec = spec = load_specimen(c["specimen"])
+        materials = load_yaml(c["materials"])["materials"]
+        dx = c["spacing"]
+        self.model = model = build_specimen(spec, materials, dx, c["model"],
+                                            c["solver"]["smoothing_length_ratio"])
+        self.factor = FACTOR[c["model"]]
+        particles = Particles(model.X, model.vol, model.rho0, model.material, dx)
+        d, span = spec["depth"], spec["span"]
+        st, sup = spec["striker"], spec["supports"]
+        self.impact_speed = float(np.sqrt(2 * 9.81 * c["drop_height"]))
+        tip = [0.0, 0.0, d + st["tip_radius"] + dx / 2 + c["gap"]]
+        rigid = [RigidSphere("striker", tip, st["tip_radius"], st["mass"] / self.factor,
+                             [0.0, 0.0, -self.impact_speed])]
+        xs = [span / 2] if c["model"] != "full" else [-span / 2, span / 2]
+        for k, x in enumerate(xs):
+            rigid.append(RigidCylinder(f"support-{k}", [x, 0.0, -sup["radius"]], [0, 1, 0],
+                                       sup["radius"], sup["friction"]))
+            if sup["uplift_restraint"]:
+                rigid.append(RigidCylinder(f"hold-down-{k}", [x, 0.0, d + sup["radius"]], [0, 1, 0],
+                                           sup["radius"], sup["friction"]))
+        probes = {"midspan_bottom": [0.0, 0.0, 0.0], "midspan_top": [0.0, 0.0, d]}
+        self._setup(particles, model.materials, model.planes, rigid, probes)
+        self.snapshot_times = sorted(c["snapshots"])
+        self.snapshots = []
+
+    def step(self):
+        super().step()
+        while self.snapshot_times and self.time >= self.snapshot_times[0]:
+            self.snapshot_times.pop(0)
+            self.snapshots.append((self.time, self.particle_fields()))
+
+    def to_dataset(self):
+        """Histories (whole-beam forces and energies), derived measurements, end-of-run and
+        snapshot particle fields."""
+        ds = self.history.to_dataset(self.particle_fields(), scale=self.factor)
+        striker = ds.wall_force.sel(wall="striker")
+        ds["impact_force"] = (-striker.sel(component="z")).assign_attrs(
+            units="N", long_name="contact force between striker and beam (whole beam)")
+        supports = [w for w in ds.wall.values if str(w).startswith(("support", "hold-down"))]
+        ds["support_reaction"] = ds.wall_force.sel(wall=supports, component="z").sum("wall").assign_attrs(
+            units="N", long_name="vertical reaction of all supports (whole beam, upwards positive)")
+        ds["midspan_displacement"] = (-ds.probe_displacement.sel(probe="midspan_bottom", component="z")).assign_attrs(
+            units="m", long_name="mid-span deflection of the bottom face (downwards positive)")
+        ds["striker_displacement"] = (-ds.rigid_displacement.sel(wall="striker", component="z")).assign_attrs(
+            units="m", long_name="striker displacement (downwards positive)")
+        ds["striker_velocity"] = (-ds.rigid_velocity.sel(wall="striker", component="z")).assign_attrs(
+            units="m s-1", long_name="striker velocity (downwards positive)")
+        if self.snapshots:
+            times = [t for t, _ in self.snapshots]
+            for name, (dims, _, attrs) in self.snapshots[0][1].items():
+                stack = np.stack([f[name][1] for _, f in self.snapshots])
+                ds[f"snapshot_{name}"] = (("snapshot",) + ((dims,) if isinstance(dims, str) else tuple(dims)),
+                                          stack, attrs)
+            ds = ds.assign_coords(snapshot=("snapshot", np.array(times), {"units": "s", "long_name": "snapshot time"}))
+        ds.attrs.update(specimen=self.spec["name"], model=self.case["model"], drop_height_m=self.case["drop_height"],
+                        impact_speed_m_s=self.impact_speed, whole_beam_factor=self.factor,
+                        specimen_config=str(self.spec))
+        return ds
