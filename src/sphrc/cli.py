@@ -37,7 +37,33 @@ def _run(args):
                                particles=p.n, steps=sim.step_count,
                                wall_time_s=round(getattr(sim, "wall_time", 0.0), 3)))
     write_netcdf(ds, args.output)
+    if args.vtk and "snapshot" in ds.coords:
+        from pathlib import Path
+
+        from .vtk import snapshots_from_dataset, write_series
+
+        write_series(args.vtk, Path(args.output).stem, snapshots_from_dataset(ds))
     return code
+
+
+def _specimen(args):
+    from .config import ConfigError, load_yaml
+    from .output import provenance, write_netcdf
+    from .plots import plot_specimen_layout
+    from .specimen import build_specimen, specimen_dataset
+
+    try:
+        model = build_specimen(args.specimen, load_yaml(args.materials)["materials"], args.spacing, args.model)
+    except ConfigError as err:
+        print(f"sphrc: invalid specimen {args.specimen}: {err}", file=sys.stderr)
+        return 2
+    print("\n".join(model.summary()))
+    ds = specimen_dataset(model)
+    ds.attrs.update(provenance(model.spec, title=f"sphrc specimen {model.spec['name']} ({model.model})"))
+    write_netcdf(ds, args.output)
+    if args.figure:
+        plot_specimen_layout(model, args.figure)
+    return 0
 
 
 def _material(args):
@@ -70,7 +96,16 @@ def main(argv=None):
     run.add_argument("case", help="case YAML file")
     run.add_argument("-o", "--output", required=True, help="output netCDF file")
     run.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    run.add_argument("--vtk", metavar="DIR", help="also write the snapshots as a ParaView series in DIR")
     run.set_defaults(func=_run)
+    spc = sub.add_parser("specimen", help="generate a specimen's particles, print a summary, draw the layout")
+    spc.add_argument("specimen", help="specimen YAML file")
+    spc.add_argument("-o", "--output", required=True, help="output netCDF file of the particles")
+    spc.add_argument("--materials", default="config/materials.yaml", help="materials file")
+    spc.add_argument("--spacing", type=float, default=0.025, help="particle spacing, m")
+    spc.add_argument("--model", choices=["quarter", "half", "full"], default="quarter")
+    spc.add_argument("--figure", help="layout figure (PNG or PDF)")
+    spc.set_defaults(func=_specimen)
     mat = sub.add_parser("material", help="drive one material point along a strain path")
     mat.add_argument("path", help="material-point YAML file (material + path)")
     mat.add_argument("-o", "--output", required=True, help="output netCDF file")

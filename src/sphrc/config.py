@@ -129,6 +129,18 @@ def check_material(mat, where="material", spacing=None):
     """Model-specific required keys, defaults and consistency of one material (in place)."""
     from .materials import concrete_defaults
 
+    # schema check of the material alone, nested under its path so errors name the full key
+    schema = load_schema("case")["properties"]["material"]
+    doc, doc_schema = {}, {}
+    parts = where.split(".")
+    node, snode = doc, doc_schema
+    for part in parts[:-1]:
+        node[part] = {}
+        snode.update(type="object", properties={part: {}})
+        node, snode = node[part], snode["properties"][part]
+    node[parts[-1]] = mat
+    snode.update(type="object", properties={parts[-1]: schema})
+    validate(doc, doc_schema)
     spec = MATERIAL_KEYS[mat["model"]]
     allowed = {"model", *spec["required"], *spec["defaults"], *spec.get("optional", [])}
     extra = sorted(set(mat) - allowed)

@@ -18,6 +18,7 @@ import numpy as np
 from .config import ConfigError, load_schema, load_yaml, validate
 from .contact import RigidCylinder, RigidSphere
 from .particles import Particles
+from .section import rigid_plastic_estimate
 from .simulation import Simulation
 from .specimen import build_specimen, load_specimen
 
@@ -69,6 +70,8 @@ class ImpactSimulation(Simulation):
                                            sup["radius"], sup["friction"]))
         probes = {"midspan_bottom": [0.0, 0.0, 0.0], "midspan_top": [0.0, 0.0, d]}
         self._setup(particles, model.materials, model.planes, rigid, probes)
+        inelastic = [m["model"] for m in model.materials] == ["concrete"] + ["steel"] * (len(model.materials) - 1)
+        self.estimate = rigid_plastic_estimate(spec, materials, c["drop_height"]) if inelastic else None
         self.snapshot_times = sorted(c["snapshots"])
         self.snapshots = []
 
@@ -101,6 +104,14 @@ class ImpactSimulation(Simulation):
                 ds[f"snapshot_{name}"] = (("snapshot",) + ((dims,) if isinstance(dims, str) else tuple(dims)),
                                           stack, attrs)
             ds = ds.assign_coords(snapshot=("snapshot", np.array(times), {"units": "s", "long_name": "snapshot time"}))
+        ds.attrs["peak_midspan_displacement_m"] = float(ds.midspan_displacement.max())
+        e = self.estimate
+        if e is None:
+            ds.attrs["section_analysis"] = "not applicable: the materials are not concrete and steel"
+        else:
+            ds.attrs.update(section_cracking_moment_Nm=e["M_cr"], section_yield_moment_Nm=e["M_y"],
+                            section_plastic_moment_Nm=e["M_u"], static_collapse_load_N=e["P_collapse"],
+                            rigid_plastic_deflection_m=e["rigid_plastic_deflection"])
         ds.attrs.update(specimen=self.spec["name"], model=self.case["model"], drop_height_m=self.case["drop_height"],
                         impact_speed_m_s=self.impact_speed, whole_beam_factor=self.factor,
                         specimen_config=str(self.spec))

@@ -107,3 +107,28 @@ def plot_material_responses(materials_file, png, pdf, spacing=0.01, fast_rate=10
         fig.savefig(png)
         fig.savefig(pdf)
         plt.close(fig)
+
+
+def plot_specimen_layout(model, path):
+    """Elevation (x-z) and cross-section (y-z) of a specimen model, materials coloured."""
+    spec = model.spec
+    with plt.rc_context(STYLE):
+        fig, ax = plt.subplots(1, 2, figsize=(12, 3.2), gridspec_kw={"width_ratios": [4, 1]},
+                               constrained_layout=True)
+        for k, name in enumerate(model.material_names):
+            sel = model.material == k
+            size = 2 if k == 0 else 6
+            ax[0].scatter(model.X[sel, 0] * 1e3, model.X[sel, 2] * 1e3, s=size, label=name,
+                          alpha=0.25 if k == 0 else 1.0)
+            near = sel & (np.abs(model.X[:, 0] - model.X[model.kind == 2, 0].min()) < model.spacing / 2) \
+                if (model.kind == 2).any() else sel
+            ax[1].scatter(model.X[near, 1] * 1e3, model.X[near, 2] * 1e3, s=size * 3, label=name)
+        for x in (-spec["span"] / 2, spec["span"] / 2):
+            if model.X[:, 0].min() <= x <= model.X[:, 0].max():
+                ax[0].axvline(x * 1e3, ls=":", c="k", lw=0.8, label="support axis" if x > 0 else None)
+        ax[0].set(xlabel="x from mid-span (mm)", ylabel="z (mm)", aspect="equal",
+                  title=f"{spec['name']} {model.model} model, dx = {model.spacing * 1e3:g} mm: elevation")
+        ax[1].set(xlabel="y (mm)", ylabel="z (mm)", aspect="equal", title="cross-section at the first stirrup")
+        ax[0].legend(fontsize=7, markerscale=3, loc="upper right")
+        fig.savefig(path)
+        plt.close(fig)

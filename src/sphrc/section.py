@@ -98,3 +98,29 @@ class Section:
         if span is not None:
             res["P_collapse"] = 4 * res["M_u"] / span
         return res
+
+
+def specimen_section(spec, materials):
+    """The section of a validated specimen with its materials (config/materials.yaml), compressed
+    at the top face (sagging under the striker)."""
+    from .config import check_material
+    from .rebar import bar_area
+
+    conc = check_material(dict(materials[spec["concrete"]]))
+    layers = []
+    for layer in spec["longitudinal_bars"]:
+        steel = check_material(dict(materials[layer.get("material", layer["size"])]))
+        depth = layer["axis_depth"] if layer["face"] == "top" else spec["depth"] - layer["axis_depth"]
+        layers.append(BarLayer(layer["count"] * bar_area(layer["size"]), depth, steel["yield_strength"],
+                               steel["youngs_modulus"], steel["hardening_modulus"]))
+    return Section(spec["width"], spec["depth"], conc["compressive_strength"], conc["tensile_strength"],
+                   conc["youngs_modulus"], layers)
+
+
+def rigid_plastic_estimate(spec, materials, drop_height, g=9.81):
+    """Section capacities of a specimen, its static collapse load 4 M_p / span and the
+    rigid-plastic peak deflection m g H / P_collapse of the drop (model-notes section 7)."""
+    res = specimen_section(spec, materials).capacities(span=spec["span"])
+    res["drop_energy"] = spec["striker"]["mass"] * g * drop_height
+    res["rigid_plastic_deflection"] = res["drop_energy"] / res["P_collapse"]
+    return res

@@ -137,8 +137,9 @@ def build_specimen(spec, materials, spacing, model="quarter", h_ratio=1.2):
             raise ConfigError(f"material {name!r} named by specimen {spec['name']} is not in the "
                               f"materials file; it has {sorted(materials)}")
         mats.append(check_material(dict(materials[name]), where=f"materials.{name}", spacing=spacing))
-    if mats[0]["model"] != "concrete":
-        raise ConfigError(f"specimen key 'concrete' = {names[0]!r} is not a concrete material")
+    if mats[0]["model"] not in ("concrete", "elastic"):
+        raise ConfigError(f"specimen key 'concrete' = {names[0]!r} is not allowed: its model is "
+                          f"{mats[0]['model']!r}; must be 'concrete' (or 'elastic' for verification runs)")
 
     Xc, vc = fitted_lattice(lo, hi, spacing)
     parts_X, parts_v, parts_m, parts_k, parts_b = [Xc], [np.full(len(Xc), vc)], [np.zeros(len(Xc), int)], \
@@ -214,3 +215,22 @@ def _displace_concrete(X, vol, kind, h):
         raise ConfigError(f"the reinforcement displaces {100 * (1 - left.min()):.0f} % of a concrete "
                           "particle: the spacing is too coarse for these bars")
     vol[concrete] -= take[concrete]
+
+
+def specimen_dataset(model):
+    """The particles of a specimen model as an xarray Dataset (CF attributes)."""
+    import xarray as xr
+
+    def v(dims, arr, units, long_name):
+        return (dims, np.asarray(arr), {"units": units, "long_name": long_name})
+
+    return xr.Dataset({
+        "position": v(("particle", "component"), model.X, "m", "reference position"),
+        "volume": v("particle", model.vol, "m3", "particle volume"),
+        "mass": v("particle", model.mass, "kg", "particle mass"),
+        "material_index": v("particle", model.material, "1", "index into the material_names attribute"),
+        "kind": v("particle", model.kind, "1", "0 concrete, 1 longitudinal bar, 2 stirrup"),
+        "bar_index": v("particle", model.bar, "1", "reinforcement line of the particle (-1: concrete)"),
+    }, coords={"component": ("component", ["x", "y", "z"], {"long_name": "vector component"})},
+        attrs={"material_names": ",".join(model.material_names), "model": model.model,
+               "spacing_m": model.spacing, "summary": "\n".join(model.summary())})

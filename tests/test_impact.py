@@ -1,0 +1,87 @@
+"""Drop-weight model of the Fujikake tests at the coarse CI resolution."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from sphrc.config import load_yaml
+from sphrc.impact import ImpactSimulation
+
+ROOT = Path(__file__).resolve().parents[1]
+CASE = ROOT / "config" / "impacts" / "S1616_H1.2_dx25.yaml"
+
+
+def impact_case(**over):
+    case = load_yaml(CASE)
+    case["specimen"] = str(ROOT / case["specimen"])
+    case["materials"] = str(ROOT / case["materials"])
+    case.update(over)
+    return case
+
+
+@pytest.fixture(scope="module")
+def s1616():
+    sim = ImpactSimulation(impact_case())
+    sim.run(progress=False)
+    return sim, sim.to_dataset()
+
+
+def test_energy_balance_s1616_1p2m(s1616):
+    # acceptance: the energy balance error stays under 5 % of the input energy (the striker's
+    # kinetic energy plus the work of gravity); measured 3e-5
+    sim, ds = s1616
+    e_in = float(ds.kinetic_energy[0] + ds.gravity_work.max())
+    assert float(np.abs(ds.energy_error).max()) < 0.05 * e_in
+    # the budget is made of real terms: plastic work and damage dissipation both occur
+    assert float(ds.plastic_work[-1]) > 0 and float(ds.damage_dissipation[-1]) > 0
+
+
+def test_peak_displacement_reported_with_rigid_plastic_estimate(s1616):
+    # acceptance: the run completes; the peak mid-span deflection is finite and positive and is
+    # reported beside the rigid-plastic estimate m g H / (4 M_p / L) from the section analysis.
+    # Not a validation: the two agree within a factor of 3 (measured 23 mm vs 47 mm).
+    sim, ds = s1616
+    peak = ds.attrs["peak_midspan_displacement_m"]
+    estimate = ds.attrs["rigid_plastic_deflection_m"]
+    assert np.isfinite(peak) and peak > 0
+    assert estimate > 0 and 1 / 3 < peak / estimate < 3
+    assert ds.attrs["static_collapse_load_N"] == pytest.approx(4 * ds.attrs["section_plastic_moment_Nm"] / 1.4)
+    assert ds.snapshot.size == 3 and ds.snapshot_damage.shape[1] == sim.particles.n
+
+
+def test_impulse_equals_striker_momentum_change(s1616):
+    # acceptance: int F dt = momentum change of the striker (with gravity), whole beam, 1 %
+    sim, ds = s1616
+    m, g = 400.0, 9.81
+    t = float(ds.time[-1])
+    impulse = -float(ds.wall_impulse.sel(wall="striker", component="z")[-1])  # upwards on the striker
+    change = m * (sim.impact_speed - float(ds.striker_velocity[-1])) + m * g * t
+    assert abs(impulse / change - 1) < 0.01
+
+
+def elastic_materials(tmp_path):
+    mats = load_yaml(ROOT / "config" / "materials.yaml")["materials"]
+    out = {"concrete": {"model": "elastic", "density": 2400.0, "youngs_modulus": 30.46e9, "poisson_ratio": 0.2}}
+    for name, m in mats.items():
+        if m["model"] == "steel":
+            out[name] = {k: m[k] for k in ("density", "youngs_modulus", "poisson_ratio")}
+    f = tmp_path / "elastic.yaml"
+    f.write_text(yaml.safe_dump({"materials": out}))
+    return f
+
+
+def test_quarter_and_full_models_agree(tmp_path):
+    # acceptance: for an elastic beam struck from a low height (5 cm), the quarter and full
+    # models agree on the peak mid-span deflection within 3 % (the same discrete problem:
+    # the mirror images reproduce the missing parts)
+    peaks = {}
+    for model in ("quarter", "full"):
+        case = impact_case(model=model, drop_height=0.05, materials=str(elastic_materials(tmp_path)),
+                           snapshots=[], time={"end": 0.008, "output_interval": 1e-4})
+        sim = ImpactSimulation(case)
+        sim.run(progress=False)
+        peaks[model] = float(sim.to_dataset().midspan_displacement.max())
+    assert peaks["quarter"] > 0
+    assert abs(peaks["quarter"] / peaks["full"] - 1) < 0.03
