@@ -136,12 +136,14 @@ class RigidCylinder:
 
 class RigidSphere:
     """A moving rigid body whose contact surface is a sphere (the striker's hemispherical tip);
-    it moves under gravity and the reaction of the contact forces."""
+    it moves under gravity and the reaction of the contact forces, or, if ``kinematic``, at its
+    constant initial velocity (displacement control)."""
 
     moving = True
 
-    def __init__(self, name, center, radius, mass, velocity):
+    def __init__(self, name, center, radius, mass, velocity, kinematic=False):
         self.name = name
+        self.kinematic = bool(kinematic)
         self.center = np.asarray(center, float)
         self.radius, self.mass = float(radius), float(mass)
         self.velocity = np.asarray(velocity, float)

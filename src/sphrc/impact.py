@@ -2,7 +2,8 @@
 
 The striker is a rigid body with a hemispherical tip (radius from the specimen) that starts
 ``gap`` above the beam's top face at mid-span with v = sqrt(2 g H) downwards; in a quarter
-(half) model it carries a quarter (half) of the mass. Supports are rigid cylinders along y
+(half) model it carries a quarter (half) of the mass. Under ``displacement_control`` it
+moves down at a constant speed instead (quasi-static bending). Supports are rigid cylinders along y
 under the beam at x = +-span/2 (penalty contact, optional friction); with uplift restraint a
 second cylinder touches the top face above each support. Gravity acts on everything.
 
@@ -37,6 +38,8 @@ def load_impact_case(path_or_dict):
     if c["time"]["output_interval"] > c["time"]["end"]:
         raise ConfigError(f"config key 'time.output_interval' = {c['time']['output_interval']} is not "
                           f"allowed: must not exceed time.end = {c['time']['end']}")
+    if c["loading"] == "drop" and "drop_height" not in c:
+        raise ConfigError("config key 'drop_height' is required with loading: drop")
     for key in ("specimen", "materials"):
         if not Path(c[key]).is_file():
             raise ConfigError(f"config key '{key}' = {c[key]!r} is not allowed: no such file")
@@ -57,10 +60,12 @@ class ImpactSimulation(Simulation):
         particles = Particles(model.X, model.vol, model.rho0, model.material, dx)
         d, span = spec["depth"], spec["span"]
         st, sup = spec["striker"], spec["supports"]
-        self.impact_speed = float(np.sqrt(2 * 9.81 * c["drop_height"]))
-        tip = [0.0, 0.0, d + st["tip_radius"] + dx / 2 + c["gap"]]
+        drop = c["loading"] == "drop"
+        self.impact_speed = float(np.sqrt(2 * 9.81 * c["drop_height"])) if drop else c["loading_velocity"]
+        # the top particles (centres at d - dx/2, radius dx/2) touch the tip at R + dx/2
+        tip = [0.0, 0.0, d + st["tip_radius"] + c["gap"]]
         rigid = [RigidSphere("striker", tip, st["tip_radius"], st["mass"] / self.factor,
-                             [0.0, 0.0, -self.impact_speed])]
+                             [0.0, 0.0, -self.impact_speed], kinematic=not drop)]
         xs = [span / 2] if c["model"] != "full" else [-span / 2, span / 2]
         for k, x in enumerate(xs):
             rigid.append(RigidCylinder(f"support-{k}", [x, 0.0, -sup["radius"]], [0, 1, 0],
@@ -68,10 +73,12 @@ class ImpactSimulation(Simulation):
             if sup["uplift_restraint"]:
                 rigid.append(RigidCylinder(f"hold-down-{k}", [x, 0.0, d + sup["radius"]], [0, 1, 0],
                                            sup["radius"], sup["friction"]))
+        for body in rigid:  # rest every body on the discrete surface (see _place)
+            _place(body, model.X, dx / 2, c["gap"] if body.moving else 0.0)
         probes = {"midspan_bottom": [0.0, 0.0, 0.0], "midspan_top": [0.0, 0.0, d]}
         self._setup(particles, model.materials, model.planes, rigid, probes)
         inelastic = [m["model"] for m in model.materials] == ["concrete"] + ["steel"] * (len(model.materials) - 1)
-        self.estimate = rigid_plastic_estimate(spec, materials, c["drop_height"]) if inelastic else None
+        self.estimate = rigid_plastic_estimate(spec, materials, c.get("drop_height", 0.0)) if inelastic else None
         self.snapshot_times = sorted(c["snapshots"])
         self.snapshots = []
 
@@ -112,7 +119,31 @@ class ImpactSimulation(Simulation):
             ds.attrs.update(section_cracking_moment_Nm=e["M_cr"], section_yield_moment_Nm=e["M_y"],
                             section_plastic_moment_Nm=e["M_u"], static_collapse_load_N=e["P_collapse"],
                             rigid_plastic_deflection_m=e["rigid_plastic_deflection"])
-        ds.attrs.update(specimen=self.spec["name"], model=self.case["model"], drop_height_m=self.case["drop_height"],
+        ds.attrs.update(specimen=self.spec["name"], model=self.case["model"], loading=self.case["loading"],
+                        drop_height_m=self.case.get("drop_height", 0.0),
                         impact_speed_m_s=self.impact_speed, whole_beam_factor=self.factor,
                         specimen_config=str(self.spec))
         return ds
+
+
+def _place(body, X, rp, clearance):
+    """Shift a rigid sphere or cylinder along z until its smallest distance to the particle
+    surfaces (radius rp) is ``clearance``. Particles sit half a spacing off the symmetry
+    lines, so a body placed by the continuum geometry would leave a gap of up to
+    dx^2 / (8 (R + rp)) to the nearest particles (2 mm for a 25 mm roller at dx = 25 mm)."""
+    p = body.center if hasattr(body, "center") else body.point
+    d = X - p
+    if hasattr(body, "axis"):
+        d -= np.outer(d @ body.axis, body.axis)
+    lateral = np.hypot(d[:, 0], d[:, 1]) if not hasattr(body, "axis") else np.abs(d[:, 0])
+    reach = body.radius + rp + clearance
+    near = lateral < reach
+    # the z at which each near particle is exactly ``reach`` away; above (below) the beam
+    offset = np.sqrt(reach ** 2 - lateral[near] ** 2)
+    above = p[2] > X[near, 2].mean()
+    z = (X[near, 2] + offset).max() if above else (X[near, 2] - offset).min()
+    if hasattr(body, "center"):
+        body.center[2] = z
+        body.start = body.center.copy()
+    else:
+        body.point[2] = z

@@ -135,14 +135,14 @@ class Simulation:
         pw = np.array(tlsph._work_rates(p.v, p.a, p.mass, self.gravity, p.f_hg, p.f_av, p.f_contact,
                                         p.bc_mask))
         for k, body in enumerate(self.rigid):
-            if body.moving:
+            if body.moving and not body.kinematic:  # a driven body's work stays in contact_work
                 pw[2] -= self.wall_force[k] @ body.velocity
                 pw[3] += body.mass * self.gravity @ body.velocity
         return pw
 
     def _kick_rigid(self, half_dt):
         for k, body in enumerate(self.rigid):
-            if body.moving:
+            if body.moving and not body.kinematic:
                 body.velocity = body.velocity + half_dt * (self.gravity - self.wall_force[k] / body.mass)
 
     def step(self):
@@ -195,7 +195,7 @@ class Simulation:
     def kinetic_energy(self):
         """Kinetic energy of the particles and of the moving rigid bodies, J."""
         p = self.particles
-        rigid = sum(0.5 * b.mass * b.velocity @ b.velocity for b in self.rigid if b.moving)
+        rigid = sum(0.5 * b.mass * b.velocity @ b.velocity for b in self.rigid if b.moving and not b.kinematic)
         return tlsph._kinetic_energy(p.mass, p.v) + rigid
 
     def energies(self):
