@@ -85,3 +85,35 @@ def test_quarter_and_full_models_agree(tmp_path):
         peaks[model] = float(sim.to_dataset().midspan_displacement.max())
     assert peaks["quarter"] > 0
     assert abs(peaks["quarter"] / peaks["full"] - 1) < 0.03
+
+
+@pytest.mark.slow
+def test_quasi_static_bending_first_yield_load(tmp_path):
+    # acceptance: quasi-static three-point bending (displacement control at 0.1 m/s, about 20
+    # beam periods to yield, coarse dx = 25 mm, rates off): the load at which the bottom bars
+    # first yield lies within 15 % of the section analysis, P_y = 4 M_y / L. Measured +12 %:
+    # the striker spreads the load over its contact patch, which lowers the peak moment.
+    from sphrc.specimen import BAR_KIND
+    from sphrc.state import S_EQPS
+
+    mats = load_yaml(ROOT / "config" / "materials.yaml")["materials"]
+    for m in mats.values():
+        m["rate_effects"] = {"compression": False, "tension": False} if m["model"] == "concrete" else {"yield": False}
+    (tmp_path / "static.yaml").write_text(yaml.safe_dump({"materials": mats}))
+    v = 0.1
+    case = impact_case(materials=str(tmp_path / "static.yaml"), loading="displacement_control",
+                       loading_velocity=v, gap=0.0, gravity=[0.0, 0.0, 0.0], snapshots=[],
+                       time={"end": 0.016 / v, "output_interval": 1e-3})
+    case.pop("drop_height")
+    sim = ImpactSimulation(case)
+    bottom = [k for k, b in enumerate(sim.model.bars) if b["kind"] == BAR_KIND and b["name"].startswith("bottom")]
+    in_bottom_bars = np.isin(sim.model.bar, bottom)
+    load = None
+    while sim.time < case["time"]["end"]:
+        sim.step()
+        if sim.particles.state[in_bottom_bars, S_EQPS].max() > 0:
+            load = -sim.factor * sim.wall_force[0][2]
+            break
+    assert load is not None, "the bottom bars did not yield within 16 mm"
+    p_y = 4 * sim.estimate["M_y"] / sim.spec["span"]
+    assert abs(load / p_y - 1) < 0.15

@@ -104,6 +104,8 @@ class ImpactSimulation(Simulation):
             units="m", long_name="striker displacement (downwards positive)")
         ds["striker_velocity"] = (-ds.rigid_velocity.sel(wall="striker", component="z")).assign_attrs(
             units="m s-1", long_name="striker velocity (downwards positive)")
+        ds["elastic_energy"] = (ds.internal_energy - ds.plastic_work - ds.damage_dissipation).assign_attrs(
+            units="J", long_name="recoverable strain energy: internal energy less plastic work and damage dissipation")
         if self.snapshots:
             times = [t for t, _ in self.snapshots]
             for name, (dims, _, attrs) in self.snapshots[0][1].items():
