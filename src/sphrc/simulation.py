@@ -1,6 +1,7 @@
 """A run: particle data, neighbour relations and the time loop that calls the physics steps.
 
-Time integration is velocity Verlet (kick-drift-kick) with dt = CFL min h / (c + |v|):
+Time integration is velocity Verlet (kick-drift-kick) with dt = CFL min h / (c + |v|), and
+with rigid bodies also dt <= dx / sqrt(kappa E / rho) (the penalty springs):
 
     v^(n+1/2) = v^n + dt/2 a^n;   x^(n+1) = x^n + dt v^(n+1/2);
     F, L from (x^(n+1), v^(n+1/2));  sigma^(n+1) by the Jaumann update;
@@ -22,7 +23,7 @@ from .history import History
 from .materials import MaterialTable
 from .neighbours import build_neighbours, reverse_pairs
 from .particles import Particles, box_lattice
-from .state import S_DAMAGE, S_EQPS, S_EVP, S_FAILED, S_RATE, S_WD, S_WP
+from .state import P_E, P_RHO, S_DAMAGE, S_EQPS, S_EVP, S_FAILED, S_RATE, S_WD, S_WP
 
 
 class InstabilityError(RuntimeError):
@@ -89,6 +90,11 @@ class Simulation:
                                                         sol["gradient_correction"])
         self.gravity = np.array(c["gravity"], dtype=float)
         self.rigid = rigid
+        # a penalty contact is a spring of frequency w = sqrt(kappa E / rho) / dx per particle;
+        # dt <= 1 / w keeps a factor 2 below its explicit stability limit 2 / w
+        E, rho = self.materials.params[:, P_E], self.materials.params[:, P_RHO]
+        self._dt_contact = (p.spacing / np.sqrt(sol["contact_stiffness"] * E / rho).max()
+                            if rigid else np.inf)
         self.probe_names = list(probes)
         self.probe_index = np.array([int(np.argmin(np.linalg.norm(p.X - np.array(pt), axis=1)))
                                      for pt in probes.values()], dtype=np.int64)
@@ -150,7 +156,7 @@ class Simulation:
         if self._initial_energy is None:
             self.start()
         p, el = self.particles, self.materials
-        dt = tlsph._stable_dt(p.v, el.c, self.h, self.case["solver"]["cfl"])
+        dt = min(tlsph._stable_dt(p.v, el.c, self.h, self.case["solver"]["cfl"]), self._dt_contact)
         tlsph._kick(p.v, p.a, 0.5 * dt, p.bc_mask, p.bc_velocity)
         self._kick_rigid(0.5 * dt)
         p_old = self._power()
