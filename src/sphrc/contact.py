@@ -35,36 +35,11 @@ def _plane_contact(x, E, spacing, point, normal, kappa, f_contact):
 
 
 @njit(cache=True, parallel=True)
-def _sphere_contact(x, v, E, spacing, center, velocity, radius, kappa, f_contact):
-    """Penalty contact with a rigid sphere: d = R + r_p - |x - c|, f = k d n (n outward from
-    the centre); returns the total force on the particles."""
-    n = x.shape[0]
-    rp = 0.5 * spacing
-    fx = 0.0
-    fy = 0.0
-    fz = 0.0
-    for i in prange(n):
-        d0 = x[i, 0] - center[0]
-        d1 = x[i, 1] - center[1]
-        d2 = x[i, 2] - center[2]
-        r = np.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
-        pen = radius + rp - r
-        if pen > 0.0 and r > 0.0:
-            f = kappa * E[i] * spacing * pen / r
-            f_contact[i, 0] += f * d0
-            f_contact[i, 1] += f * d1
-            f_contact[i, 2] += f * d2
-            fx += f * d0
-            fy += f * d1
-            fz += f * d2
-    return fx, fy, fz
-
-
-@njit(cache=True, parallel=True)
-def _cylinder_contact(x, v, E, spacing, point, axis, radius, kappa, mu, v_slip, f_contact):
-    """Penalty contact with a fixed rigid cylinder (axis through ``point`` along unit ``axis``),
-    with regularised Coulomb friction |f_t| = mu f_n tanh(|v_t| / v_slip) against the sliding
-    velocity; returns the total force on the particles."""
+def _round_contact(x, v, E, spacing, point, axis, radius, kappa, mu, v_slip, f_contact):
+    """Penalty contact with a rigid cylinder (axis through ``point`` along the unit ``axis``)
+    or, with ``axis`` = 0, a sphere centred at ``point``; regularised Coulomb friction
+    |f_t| = mu f_n tanh(|v_t| / v_slip) against the particle's sliding velocity (a fixed
+    body). Returns the total force on the particles."""
     n = x.shape[0]
     rp = 0.5 * spacing
     fx = 0.0
@@ -130,8 +105,8 @@ class RigidCylinder:
 
     def contact(self, particles, E, kappa):
         p = particles
-        return np.array(_cylinder_contact(p.x, p.v, E, p.spacing, self.point, self.axis, self.radius,
-                                          float(kappa), self.friction, self.slip_velocity, p.f_contact))
+        return np.array(_round_contact(p.x, p.v, E, p.spacing, self.point, self.axis, self.radius,
+                                       float(kappa), self.friction, self.slip_velocity, p.f_contact))
 
 
 class RigidSphere:
@@ -151,5 +126,5 @@ class RigidSphere:
 
     def contact(self, particles, E, kappa):
         p = particles
-        return np.array(_sphere_contact(p.x, p.v, E, p.spacing, self.center, self.velocity,
-                                        self.radius, float(kappa), p.f_contact))
+        return np.array(_round_contact(p.x, p.v, E, p.spacing, self.center, np.zeros(3),
+                                       self.radius, float(kappa), 0.0, 1.0, p.f_contact))
