@@ -1,7 +1,6 @@
 """The command line: netCDF output with CF attributes, progress, errors, instability."""
 
 import numpy as np
-import pytest
 import xarray as xr
 import yaml
 

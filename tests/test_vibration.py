@@ -1,6 +1,5 @@
 """First bending frequency of a free-free elastic beam against Timoshenko beam theory."""
 
-import numpy as np
 import pytest
 
 from conftest import beam_case, excite_first_mode, relative_midspan_deflection

@@ -216,7 +216,7 @@ class Simulation:
         p, nl = self.particles, self.nl
         scal = self.energies()
         scal.update(step=self.step_count, dt=self.dt,
-                    min_pair_distance=tlsph._min_pair_distance(p.x, nl.offsets, nl.j, nl.mirror, self._planes),
+                    min_pair_distance=tlsph._min_pair_distance(p.x, nl.offsets, nl.j, nl.mirror),
                     max_speed=float(np.sqrt((p.v ** 2).sum(axis=1)).max()),
                     min_jacobian=float(p.J.min()))
         scal["max_principal_stress"], scal["min_principal_stress"] = tlsph._principal_stress_range(p.stress)

@@ -407,7 +407,7 @@ def _first_nonfinite(x, v, stress):
 
 
 @njit(cache=True, parallel=True)
-def _min_pair_distance(x, offsets, nbr, mirror, planes):
+def _min_pair_distance(x, offsets, nbr, mirror):
     """Smallest current distance between real neighbour pairs (images excluded)."""
     n = x.shape[0]
     dmin = np.inf
