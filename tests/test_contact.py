@@ -63,3 +63,22 @@ def test_impulse_equals_momentum_change(bar_on_wall):
     momentum_change = (p.mass * p.v[:, 2]).sum() - p.mass.sum() * (-v0)
     impulse = float(ds.wall_impulse.sel(wall="floor", component="z")[-1])
     assert abs(impulse / momentum_change - 1) < 0.01
+
+
+def test_support_friction_follows_regularised_coulomb():
+    # reference: the documented law of a support roller, normal f_n = kappa E dx d and
+    # tangential |f_t| = mu f_n tanh(|v_t| / v_slip) against the sliding velocity (1e-12)
+    from sphrc.contact import RigidCylinder
+    from sphrc.particles import Particles
+
+    dx, E, mu, v_slip = 0.01, 3e10, 0.4, 1e-3
+    p = Particles(np.array([[0.0, 0.0, 0.004]]), np.array([dx ** 3]), np.array([2400.0]),
+                  np.zeros(1, dtype=np.int32), dx)
+    p.x[:] = p.X
+    p.v[:] = [0.002, 0.0, -0.1]  # sliding along x at 2 mm/s, approaching along z
+    roller = RigidCylinder("support", [0.0, 0.0, -0.025], [0, 1, 0], 0.025, friction=mu, slip_velocity=v_slip)
+    force = roller.contact(p, np.array([E]), 1.0)
+    penetration = 0.025 + dx / 2 - (0.004 + 0.025)
+    fn = E * dx * penetration
+    np.testing.assert_allclose(force, [-mu * fn * np.tanh(0.002 / v_slip), 0.0, fn], rtol=1e-12)
+    np.testing.assert_allclose(p.f_contact[0], force, rtol=1e-12)

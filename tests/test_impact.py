@@ -117,3 +117,16 @@ def test_quasi_static_bending_first_yield_load(tmp_path):
     assert load is not None, "the bottom bars did not yield within 16 mm"
     p_y = 4 * sim.estimate["M_y"] / sim.spec["span"]
     assert abs(load / p_y - 1) < 0.15
+
+
+def test_rigid_bodies_rest_on_the_discrete_surface():
+    # the striker starts exactly `gap` above the nearest particle surfaces and the rollers touch
+    # them (particles sit half a spacing off the symmetry lines, so the continuum geometry would
+    # leave 12.5 mm and 2 mm gaps at dx = 25 mm); tolerance round-off
+    sim = ImpactSimulation(impact_case(gap=0.002))
+    X, rp = sim.particles.X, sim.particles.spacing / 2
+    striker, support = sim.rigid[0], sim.rigid[1]
+    assert np.linalg.norm(X - striker.center, axis=1).min() - (striker.radius + rp) == pytest.approx(0.002, abs=1e-12)
+    d = X - support.point
+    d[:, 1] = 0.0  # the roller's axis is along y
+    assert np.linalg.norm(d, axis=1).min() - (support.radius + rp) == pytest.approx(0.0, abs=1e-12)

@@ -189,6 +189,8 @@ def test_unloading_is_elastic():
     mat = concrete(rate_effects=NO_RATE)
     load = drive(mat, [uniaxial(1e-5, -0.004, 400)])
     assert float(load.equivalent_plastic_strain[-1]) == 0.0 and np.abs(load.plastic_strain[-1]).max() > 0
+    # the loading really reached DP: the stress sits on the compressive strength
+    assert abs(-load.stress.values[-1, 0, 0] / FC - 1) < 1e-6
     E, nu = mat["youngs_modulus"], mat["poisson_ratio"]
     st = _state_after(load)
     tab = MaterialTable.build([mat], np.zeros(1, dtype=np.int64), 0.01)
