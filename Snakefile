@@ -1,18 +1,26 @@
-# sphrc study workflow: case preparation -> SPH runs -> figures; material-point responses.
-# Run with `snakemake --profile workflow/profiles/default` (see README).
+# sphrc study workflow: specimen particles -> SPH drop-weight runs -> per-run measurements ->
+# aggregated netCDF -> figures and summary against the experiment; verification cases and
+# material-point responses beside it. Run with `snakemake --profile workflow/profiles/default`
+# (see README); the CI study with `--profile workflow/profiles/ci`.
 
 
 configfile: "config/config.yaml"
 
 
 include: "workflow/rules/common.smk"
-include: "workflow/rules/simulate.smk"
+include: "workflow/rules/impacts.smk"
+include: "workflow/rules/postprocess.smk"
+include: "workflow/rules/figures.smk"
 include: "workflow/rules/report.smk"
+include: "workflow/rules/verification.smk"
 include: "workflow/rules/materials.smk"
 
 
 rule all:
     input:
-        expand("results/figures/{case}.png", case=list(config["cases"])),
+        study_figures(),
+        "results/report/summary.csv",
+        "results/report/summary.md",
+        expand("results/figures/verification/{case}.png", case=list(VERIFICATION["cases"])),
         "results/figures/materials.png",
     default_target: True

@@ -1,48 +1,144 @@
-"""The Snakemake workflow: job graph, config validation, lint."""
+"""The Snakemake workflow: job graph, config validation, lint, and an end-to-end run of the CI
+study (the CI profile) with its outputs, an idempotent second invocation and an extended study
+that re-runs only the new jobs."""
 
 import shutil
 import subprocess
 import sys
 from pathlib import Path
 
+import matplotlib.image
+import pandas as pd
 import pytest
+import xarray as xr
+import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 SNAKEMAKE = shutil.which("snakemake", path=str(Path(sys.executable).parent)) or "snakemake"
 
 
-def snakemake(*args, cwd=ROOT):
-    return subprocess.run([SNAKEMAKE, *args], cwd=cwd, capture_output=True, text=True, timeout=300)
+def snakemake(*args, cwd=ROOT, timeout=300):
+    return subprocess.run([SNAKEMAKE, *args], cwd=cwd, capture_output=True, text=True, timeout=timeout)
+
+
+def copy_workflow(path):
+    """A copy of the workflow, config and experiment data in a scratch directory (results go there)."""
+    for name in ("Snakefile", "config", "workflow", "resources"):
+        src = ROOT / name
+        (shutil.copytree if src.is_dir() else shutil.copy)(src, path / name)
+    return path
 
 
 @pytest.fixture
 def workdir(tmp_path):
-    """A copy of the workflow and config in a scratch directory (results go there)."""
-    for name in ("Snakefile", "config", "workflow"):
-        src = ROOT / name
-        (shutil.copytree if src.is_dir() else shutil.copy)(src, tmp_path / name)
-    return tmp_path
+    return copy_workflow(tmp_path)
+
+
+def job_counts(text):
+    """{rule: count} from the job-stats table of a (dry) run."""
+    counts, table = {}, False
+    for line in text.splitlines():
+        parts = line.split()
+        if parts[:2] == ["job", "count"]:
+            table = True
+        elif table and len(parts) == 2 and parts[1].isdigit():
+            if parts[0] == "total":
+                break
+            counts[parts[0]] = int(parts[1])
+    return counts
 
 
 def test_dry_run_lists_expected_jobs(workdir):
-    out = snakemake("-n", "--cores", "1", cwd=workdir)
+    out = snakemake("-n", "--cores", "2", cwd=workdir)
     assert out.returncode == 0, out.stderr
-    text = out.stdout + out.stderr
-    # one case x two spacings: 2 prepare_case, 2 simulate, 1 plot_case; 1 plot_materials, 1 all
-    for rule, count in [("prepare_case", 2), ("simulate", 2), ("plot_case", 1), ("plot_materials", 1),
-                        ("all", 1)]:
-        assert any(line.split()[:2] == [rule, str(count)] for line in text.splitlines()), text
+    # 2 specimens x 4 drop heights x 2 spacings = 16 runs; particles per specimen and spacing;
+    # five study figures (two spacings: with convergence), one damage figure per specimen;
+    # the verification case at two spacings; the material responses
+    assert job_counts(out.stdout + out.stderr) == {
+        "generate_specimen": 4, "prepare_impact": 16, "simulate_impact": 16, "postprocess_run": 16,
+        "aggregate_study": 1, "plot_study": 5, "plot_damage": 2, "summarise_study": 1,
+        "prepare_case": 2, "simulate_case": 2, "plot_case": 1, "plot_materials": 1, "all": 1}
 
 
-def test_bad_config_value_stops_before_any_job(workdir):
-    (workdir / "bad.yaml").write_text("spacings: [-0.001]\n")
-    out = snakemake("-n", "--cores", "1", "--configfile", "bad.yaml", cwd=workdir)
+@pytest.mark.parametrize("config, message", [
+    ("study: {specimens: [S1616], drop_heights: [-0.3], spacings: [0.025]}",
+     "'study.drop_heights.0' = -0.3 is not allowed: must be > 0"),
+    ("study: {specimens: [S9999], drop_heights: [0.3], spacings: [0.025]}",
+     "'study.specimens' = 'S9999' is not allowed: no file config/specimens/S9999.yaml"),
+    ("study: {solver: {cfl: 3.0}}", "config key 'solver.cfl' = 3.0 is not allowed"),
+    ("study: {model: eighth}", "'study.model' = 'eighth' is not allowed"),
+    ("threads: 0", "'threads' = 0 is not allowed"),
+])
+def test_bad_config_value_stops_before_any_job(workdir, config, message):
+    (workdir / "bad.yaml").write_text(config + "\n")
+    out = snakemake("-n", "--cores", "1", "--configfile", "config/config.yaml", "bad.yaml", cwd=workdir)
     assert out.returncode != 0
     text = out.stdout + out.stderr  # snakemake reports errors on stdout
-    assert "'spacings.0' = -0.001" in text and "must be > 0" in text
-    assert "prepare_case" not in text
+    assert message in text, text
+    assert "generate_specimen" not in text and "simulate_impact" not in text
 
 
 def test_lint_is_clean():
     out = snakemake("--lint")
     assert out.returncode == 0 and "good condition" in out.stdout + out.stderr
+
+
+@pytest.fixture(scope="module")
+def ci_study(tmp_path_factory):
+    """The CI study run once through the CI profile (about a minute on 2 cores)."""
+    path = copy_workflow(tmp_path_factory.mktemp("ci-study"))
+    out = snakemake("--profile", "workflow/profiles/ci", cwd=path, timeout=1200)
+    assert out.returncode == 0, out.stdout[-5000:] + out.stderr[-5000:]
+    return path
+
+
+def test_ci_study_aggregated_netcdf(ci_study):
+    ci = yaml.safe_load((ci_study / "config" / "ci.yaml").read_text())["study"]
+    with xr.open_dataset(ci_study / "results" / "study" / "histories.nc") as ds:
+        assert dict(ds.sizes) == {"specimen": 2, "drop_height": 2, "spacing": 1,
+                                  "time": round(ci["end_time"] / ci["output_interval"]) + 1}
+        assert list(ds.specimen.values) == ci["specimens"]
+        assert list(ds.drop_height.values) == ci["drop_heights"] and list(ds.spacing.values) == ci["spacings"]
+        assert ds.drop_height.attrs["units"] == "m" and ds.time.attrs["units"] == "s"
+        for name in ds.data_vars:
+            assert {"units", "long_name"} <= set(ds[name].attrs), name
+        assert ds.midspan_displacement.attrs["units"] == "m" and ds.impact_force.attrs["units"] == "N"
+        assert ds.midspan_displacement.dims == ("specimen", "drop_height", "spacing", "time")
+        assert ds.attrs["Conventions"].startswith("CF-") and ds.attrs["sphrc_version"]
+        assert yaml.safe_load(ds.attrs["config"])["study"]["drop_heights"] == ci["drop_heights"]
+        # every run reached its end and struck the beam: a downward deflection
+        assert (ds.complete == 1).all() and (ds.peak_midspan_displacement > 0).all()
+        assert ds.midspan_displacement.encoding.get("zlib") or ds.midspan_displacement.encoding.get("compression")
+
+
+def test_ci_study_figures_and_summary(ci_study):
+    figures = ci_study / "results" / "figures" / "study"
+    names = ["displacement_histories", "force_histories", "peaks", "energy_budget", "damage_S1616", "damage_S1322"]
+    for name in names:
+        image = matplotlib.image.imread(figures / f"{name}.png")
+        assert image.shape[0] > 200 and image.shape[1] > 200 and image.std() > 0.01, name
+        assert (figures / f"{name}.pdf").read_bytes()[:4] == b"%PDF"
+    assert not (figures / "convergence.png").exists()  # one spacing: no convergence figure
+    summary = pd.read_csv(ci_study / "results" / "report" / "summary.csv")
+    assert len(summary) == 4 and {"peak_displacement_mm", "residual_displacement_mm", "time_to_peak_ms",
+                                  "impact_impulse_Ns", "measured_peak_midspan_displacement_mm"} <= set(summary.columns)
+    text = (ci_study / "results" / "report" / "summary.md").read_text()
+    assert "## Comparisons without a measured value" in text and "peak_midspan_displacement" in text
+
+
+def test_ci_study_second_invocation_does_nothing(ci_study):
+    out = snakemake("-n", "--profile", "workflow/profiles/ci", cwd=ci_study)
+    assert out.returncode == 0 and "Nothing to be done" in out.stdout + out.stderr
+
+
+def test_adding_a_drop_height_reruns_only_the_new_jobs(ci_study):
+    ci = yaml.safe_load((ci_study / "config" / "ci.yaml").read_text())
+    ci["study"]["drop_heights"] = sorted(ci["study"]["drop_heights"] + [0.6])
+    (ci_study / "more.yaml").write_text(yaml.safe_dump(ci))
+    out = snakemake("-n", "--profile", "workflow/profiles/ci", "--configfile", "more.yaml", cwd=ci_study)
+    assert out.returncode == 0, out.stdout
+    # the new height of both specimens: its case, run and measurements; then everything that
+    # gathers all runs (aggregate, figures, summary). No specimen or old run is redone.
+    assert job_counts(out.stdout + out.stderr) == {
+        "prepare_impact": 2, "simulate_impact": 2, "postprocess_run": 2, "aggregate_study": 1,
+        "plot_study": 4, "plot_damage": 2, "summarise_study": 1, "all": 1}

@@ -8,12 +8,14 @@ import numba
 
 
 def _run(args):
-    from .config import ConfigError
+    import signal
+    from pathlib import Path
+
+    from .checkpoint import Checkpointer, CheckpointMismatch, RunInterrupted, remove_stale_parts
+    from .config import ConfigError, load_yaml
+    from .impact import ImpactSimulation
     from .output import provenance, write_netcdf
     from .simulation import InstabilityError, Simulation
-
-    from .config import load_yaml
-    from .impact import ImpactSimulation
 
     try:
         raw = load_yaml(args.case)
@@ -21,28 +23,56 @@ def _run(args):
     except ConfigError as err:
         print(f"sphrc: invalid case {args.case}: {err}", file=sys.stderr)
         return 2
+    out = Path(args.output)
+    remove_stale_parts(out.parent, out.name)  # left by a run killed while writing
+    ckpt = Checkpointer(args.checkpoint_dir or f"{out}.checkpoint", sim.case, args.checkpoint_steps,
+                        args.checkpoint_minutes * 60 if args.checkpoint_minutes else None)
+    remove_stale_parts(ckpt.directory)
     p = sim.particles
+    name = sim.case.get("name", "case")
+    restarted = None
+    if args.fresh:
+        ckpt.clear()
+    elif ckpt.latest() is not None:
+        try:
+            meta = ckpt.restore(sim, force=args.force_restart)
+        except CheckpointMismatch as err:
+            print(f"sphrc: {err}", file=sys.stderr)
+            return 2
+        restarted = meta["step"]
+        print(f"sphrc: {name}: resuming from {ckpt.latest()} (step {meta['step']}, t = {meta['time']:.6e} s, "
+              f"written with {meta['threads']} threads)", file=sys.stderr)
     if not args.quiet:
-        print(f"sphrc: {sim.case.get('name', 'case')}: {p.n} particles, {sim.nl.pairs / p.n:.1f} neighbours per "
+        print(f"sphrc: {name}: {p.n} particles, {sim.nl.pairs / p.n:.1f} neighbours per "
               f"particle, {numba.get_num_threads()} threads", file=sys.stderr)
+
+    def request_checkpoint(signum, frame):
+        ckpt.requested = True
+
+    previous = signal.signal(signal.SIGTERM, request_checkpoint)
     status, code = "complete", 0
     try:
-        sim.run(progress=not args.quiet)
+        sim.run(progress=not args.quiet, checkpointer=ckpt)
     except InstabilityError as err:
         status, code = f"unstable: {err}", 3
-        print(f"sphrc: {err}; the history up to t = {err.time:.6e} s is kept in {args.output}",
-              file=sys.stderr)
+        print(f"sphrc: {err}; the history up to t = {err.time:.6e} s is kept in {out}", file=sys.stderr)
+    except RunInterrupted as err:
+        print(f"sphrc: {name}: {err}; run the same command again to resume", file=sys.stderr)
+        return 128 + signal.SIGTERM
+    finally:
+        signal.signal(signal.SIGTERM, previous)
     ds = sim.to_dataset()
-    ds.attrs.update(provenance(sim.case, title=f"sphrc run: {sim.case.get('name', 'case')}", status=status,
-                               particles=p.n, steps=sim.step_count,
-                               wall_time_s=round(getattr(sim, "wall_time", 0.0), 3)))
-    write_netcdf(ds, args.output)
+    ds.attrs.update(provenance(sim.case, title=f"sphrc run: {name}", status=status, particles=p.n,
+                               steps=sim.step_count, wall_time_s=round(sim.wall_time, 3),
+                               restarted_from_step=-1 if restarted is None else restarted,
+                               pair_interactions=sim.nl.pairs))
+    write_netcdf(ds, out)
+    if status == "complete" and not args.keep_checkpoints:
+        ckpt.clear()
     if args.vtk and "snapshot" in ds.coords:
-        from pathlib import Path
-
         from .vtk import snapshots_from_dataset, write_series
 
-        write_series(args.vtk, Path(args.output).stem, snapshots_from_dataset(ds))
+        write_series(args.vtk, out.stem, snapshots_from_dataset(ds))
     return code
 
 
@@ -53,7 +83,8 @@ def _specimen(args):
     from .specimen import build_specimen, specimen_dataset
 
     try:
-        model = build_specimen(args.specimen, load_yaml(args.materials)["materials"], args.spacing, args.model)
+        model = build_specimen(args.specimen, load_yaml(args.materials)["materials"], args.spacing, args.model,
+                               args.smoothing_length_ratio)
     except ConfigError as err:
         print(f"sphrc: invalid specimen {args.specimen}: {err}", file=sys.stderr)
         return 2
@@ -97,6 +128,16 @@ def main(argv=None):
     run.add_argument("-o", "--output", required=True, help="output netCDF file")
     run.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
     run.add_argument("--vtk", metavar="DIR", help="also write the snapshots as a ParaView series in DIR")
+    ck = run.add_argument_group("checkpoint and restart", "a run resumes from the latest checkpoint in its "
+                                "checkpoint directory if there is one; they are removed when it completes")
+    ck.add_argument("--checkpoint-dir", metavar="DIR", help="checkpoint directory (default: OUTPUT.checkpoint)")
+    ck.add_argument("--checkpoint-steps", type=int, metavar="N", help="write a checkpoint every N steps")
+    ck.add_argument("--checkpoint-minutes", type=float, metavar="M",
+                    help="write a checkpoint every M minutes of wall-clock time")
+    ck.add_argument("--fresh", action="store_true", help="delete existing checkpoints and start from t = 0")
+    ck.add_argument("--force-restart", action="store_true",
+                    help="resume even from a checkpoint of a different config or code version")
+    ck.add_argument("--keep-checkpoints", action="store_true", help="keep the checkpoints of a completed run")
     run.set_defaults(func=_run)
     spc = sub.add_parser("specimen", help="generate a specimen's particles, print a summary, draw the layout")
     spc.add_argument("specimen", help="specimen YAML file")
@@ -104,6 +145,8 @@ def main(argv=None):
     spc.add_argument("--materials", default="config/materials.yaml", help="materials file")
     spc.add_argument("--spacing", type=float, default=0.025, help="particle spacing, m")
     spc.add_argument("--model", choices=["quarter", "half", "full"], default="quarter")
+    spc.add_argument("--smoothing-length-ratio", type=float, default=1.2,
+                     help="h / dx of the runs that will use these particles (default 1.2)")
     spc.add_argument("--figure", help="layout figure (PNG or PDF)")
     spc.set_defaults(func=_specimen)
     mat = sub.add_parser("material", help="drive one material point along a strain path")

@@ -21,7 +21,7 @@ from .contact import RigidCylinder, RigidSphere
 from .particles import Particles
 from .section import rigid_plastic_estimate
 from .simulation import Simulation
-from .specimen import build_specimen, load_specimen
+from .specimen import build_specimen, load_specimen, load_specimen_model
 
 FACTOR = {"quarter": 4, "half": 2, "full": 1}
 
@@ -40,8 +40,8 @@ def load_impact_case(path_or_dict):
                           f"allowed: must not exceed time.end = {c['time']['end']}")
     if c["loading"] == "drop" and "drop_height" not in c:
         raise ConfigError("config key 'drop_height' is required with loading: drop")
-    for key in ("specimen", "materials"):
-        if not Path(c[key]).is_file():
+    for key in ("specimen", "materials", "particles"):
+        if key in c and not Path(c[key]).is_file():
             raise ConfigError(f"config key '{key}' = {c[key]!r} is not allowed: no such file")
     return c
 
@@ -54,8 +54,12 @@ class ImpactSimulation(Simulation):
         self.spec = spec = load_specimen(c["specimen"])
         materials = load_yaml(c["materials"])["materials"]
         dx = c["spacing"]
-        self.model = model = build_specimen(spec, materials, dx, c["model"],
-                                            c["solver"]["smoothing_length_ratio"])
+        if "particles" in c:
+            self.model = model = load_specimen_model(c["particles"], spec, materials, dx, c["model"],
+                                                     c["solver"]["smoothing_length_ratio"])
+        else:
+            self.model = model = build_specimen(spec, materials, dx, c["model"],
+                                                c["solver"]["smoothing_length_ratio"])
         self.factor = FACTOR[c["model"]]
         particles = Particles(model.X, model.vol, model.rho0, model.material, dx)
         d, span = spec["depth"], spec["span"]
@@ -87,6 +91,23 @@ class ImpactSimulation(Simulation):
         while self.snapshot_times and self.time >= self.snapshot_times[0]:
             self.snapshot_times.pop(0)
             self.snapshots.append((self.time, self.particle_fields()))
+
+    def checkpoint_state(self):
+        """The run's state (Simulation.checkpoint_state) and the snapshots taken so far."""
+        out = super().checkpoint_state()
+        out["snapshot_times_left"] = np.array(self.snapshot_times, dtype=float)
+        out["snapshot_time"] = np.array([t for t, _ in self.snapshots], dtype=float)
+        for name in self.snapshots[0][1] if self.snapshots else ():
+            out[f"snapshot_{name}"] = np.stack([f[name][1] for _, f in self.snapshots])
+        return out
+
+    def restore_state(self, data):
+        super().restore_state(data)
+        self.snapshot_times = data["snapshot_times_left"].tolist()
+        fields = self.particle_fields()  # names, dimensions and attributes
+        self.snapshots = [(float(t), {name: (dims, data[f"snapshot_{name}"][k], attrs)
+                                      for name, (dims, _, attrs) in fields.items()})
+                          for k, t in enumerate(data["snapshot_time"])]
 
     def to_dataset(self):
         """Histories (whole-beam forces and energies), derived measurements, end-of-run and
@@ -124,6 +145,8 @@ class ImpactSimulation(Simulation):
         ds.attrs.update(specimen=self.spec["name"], model=self.case["model"], loading=self.case["loading"],
                         drop_height_m=self.case.get("drop_height", 0.0),
                         impact_speed_m_s=self.impact_speed, whole_beam_factor=self.factor,
+                        spacing_m=self.case["spacing"],
+                        drop_energy_J=0.5 * self.spec["striker"]["mass"] * self.impact_speed ** 2,
                         specimen_config=str(self.spec))
         return ds
 

@@ -3,6 +3,7 @@
 import datetime
 import os
 import platform
+import resource
 import subprocess
 import sys
 import tempfile
@@ -25,6 +26,13 @@ def git_revision():
         return "unknown"
 
 
+def _threading_layer():
+    try:
+        return numba.threading_layer()
+    except ValueError:  # no parallel kernel has run in this process
+        return "none used"
+
+
 def provenance(config, **extra):
     """Global attributes: CF conventions, history, config, code and library versions."""
     now = datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds")
@@ -38,6 +46,8 @@ def provenance(config, **extra):
         "numpy_version": np.__version__,
         "python_version": platform.python_version(),
         "numba_threads": numba.get_num_threads(),
+        "numba_threading_layer": _threading_layer(),
+        "peak_memory_mb": round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1),
         "config": yaml.safe_dump(config, sort_keys=False),
     }
     attrs.update({k: (v if isinstance(v, (str, int, float)) else str(v)) for k, v in extra.items()})

@@ -11,6 +11,8 @@ The work of every non-stress force is integrated with the trapezoidal rule along
 path, so the energy balance E_kin + E_int - sum(W) = E_kin(0) is a genuine check.
 """
 
+import os
+import sys
 import time as wallclock
 
 import numpy as np
@@ -99,6 +101,9 @@ class Simulation:
         self.probe_index = np.array([int(np.argmin(np.linalg.norm(p.X - np.array(pt), axis=1)))
                                      for pt in probes.values()], dtype=np.int64)
         self.time = 0.0
+        self._next_output = 0.0
+        self.wall_time = 0.0  # wall-clock seconds of the time loop (all segments of a restarted run)
+        self.wall_time_before = 0.0  # of the segments before the latest restart
         self.step_count = 0
         self.dt = 0.0
         self._dt0 = None
@@ -237,7 +242,7 @@ class Simulation:
         vec = ("particle", "component")
 
         def v(dims, arr, units, long_name):
-            return (dims, np.asarray(arr), {"units": units, "long_name": long_name})
+            return (dims, np.array(arr), {"units": units, "long_name": long_name})  # a copy: snapshots keep it
 
         i1 = np.trace(p.stress, axis1=1, axis2=2)
         dev = p.stress - i1[:, None, None] / 3 * np.eye(3)
@@ -261,35 +266,97 @@ class Simulation:
         """Histories and end-of-run particle fields as one Dataset."""
         return self.history.to_dataset(self.particle_fields())
 
-    def run(self, progress=True):
-        """Run to ``time.end``, recording every ``time.output_interval``; returns the History."""
+    # --- checkpoint / restart ------------------------------------------------------------
+    def checkpoint_state(self):
+        """Everything that evolves, as named arrays (see checkpoint.Checkpointer)."""
+        import numba
+
+        from .checkpoint import PARTICLE_FIELDS, history_arrays
+
+        if self._initial_energy is None:
+            self.start()
+        p = self.particles
+        out = {f"particles_{k}": getattr(p, k) for k in PARTICLE_FIELDS}
+        out.update(f_stress=self.f_stress, wall_force=self.wall_force, wall_impulse=self.wall_impulse,
+                   rigid_center=np.array([b.center if b.moving else np.zeros(3) for b in self.rigid]).reshape(-1, 3),
+                   rigid_start=np.array([b.start if b.moving else np.zeros(3) for b in self.rigid]).reshape(-1, 3),
+                   rigid_velocity=np.array([b.velocity if b.moving else np.zeros(3) for b in self.rigid]).reshape(-1, 3),
+                   work=np.array(list(self.work.values())), _threads=numba.get_num_threads(),
+                   clock=np.array([self.time, self._next_output, self.dt, self._dt0, self._initial_energy,
+                                   self.wall_time]),
+                   step_count=np.array(self.step_count), **history_arrays(self.history))
+        return out
+
+    def restore_state(self, data):
+        """Put the state of ``checkpoint_state`` back."""
+        from .checkpoint import PARTICLE_FIELDS, restore_history
+
+        p = self.particles
+        for k in PARTICLE_FIELDS:
+            getattr(p, k)[...] = data[f"particles_{k}"]
+        self.f_stress[...] = data["f_stress"]
+        self.wall_force[...] = data["wall_force"]
+        self.wall_impulse[...] = data["wall_impulse"]
+        for k, body in enumerate(self.rigid):
+            if body.moving:
+                body.center, body.start = data["rigid_center"][k].copy(), data["rigid_start"][k].copy()
+                body.velocity = data["rigid_velocity"][k].copy()
+        self.work = dict(zip(self.work, data["work"].tolist()))
+        (self.time, self._next_output, self.dt, self._dt0, self._initial_energy,
+         self.wall_time_before) = data["clock"].tolist()
+        self.step_count = int(data["step_count"])
+        restore_history(self.history, data)
+
+    def run(self, progress=True, checkpointer=None):
+        """Run to ``time.end``, recording every ``time.output_interval`` and checkpointing when
+        ``checkpointer`` says so; returns the History. A restored run continues where its
+        checkpoint left off."""
         t_end = self.case["time"]["end"]
         interval = self.case["time"]["output_interval"]
-        next_out = self.time
-        bar = tqdm(total=round(t_end * 1e3, 9), unit="ms", disable=not progress, leave=True,
+        # on a terminal the bar redraws every 0.5 s; a log file gets a line every 15 s instead
+        tty = sys.stderr.isatty()
+        bar = tqdm(total=round(t_end * 1e3, 9), unit="ms", disable=not progress, leave=True, mininterval=0,
+                   file=sys.stderr if tty else open(os.devnull, "w"),
                    bar_format="{l_bar}{bar}| {n:.4f}/{total:.4f} ms simulated [{elapsed}<{remaining}{postfix}]")
         t0 = wallclock.perf_counter()
         last_shown = t0
-        shown = 0.0
+        every = 0.5 if tty else 15.0
+        shown = self.time * 1e3
+        bar.update(shown)
+        steps0 = self.step_count
         try:
             while True:
-                if self.time >= next_out - 1e-12 * t_end:
+                if self.time >= self._next_output - 1e-12 * t_end:
                     self.record()
-                    next_out += interval
+                    self._next_output += interval
                 if self.time >= t_end * (1 - 1e-12):
                     break
+                if checkpointer is not None and checkpointer.due(self):
+                    self.wall_time = self.wall_time_before + wallclock.perf_counter() - t0
+                    path = checkpointer.save(self)
+                    if checkpointer.requested:
+                        from .checkpoint import RunInterrupted
+
+                        raise RunInterrupted(f"stopped on request at step {self.step_count}, t = "
+                                             f"{self.time:.6e} s; checkpoint {path}")
                 self.step()
                 now = wallclock.perf_counter()
-                if progress and now - last_shown > 0.5:
-                    bar.set_postfix_str(f"{self.step_count / (now - t0):.0f} steps/s")
+                if progress and now - last_shown > every:
+                    bar.set_postfix_str(f"{(self.step_count - steps0) / (now - t0):.0f} steps/s")
                     bar.update(self.time * 1e3 - shown)
                     shown = self.time * 1e3
                     last_shown = now
+                    if not tty:
+                        print(bar, file=sys.stderr, flush=True)
         finally:
             if progress:
                 elapsed = max(wallclock.perf_counter() - t0, 1e-9)
-                bar.set_postfix_str(f"{self.step_count / elapsed:.0f} steps/s", refresh=False)
+                bar.set_postfix_str(f"{(self.step_count - steps0) / elapsed:.0f} steps/s", refresh=False)
                 bar.update(min(self.time, t_end) * 1e3 - shown)
+                if not tty:
+                    print(bar, file=sys.stderr, flush=True)
                 bar.close()
-        self.wall_time = wallclock.perf_counter() - t0
+                if not tty:
+                    bar.fp.close()
+            self.wall_time = self.wall_time_before + wallclock.perf_counter() - t0
         return self.history

@@ -16,6 +16,7 @@ quarter x >= 0, y >= 0 (symmetry planes x = 0, y = 0); half x >= 0 (plane x = 0)
 from dataclasses import dataclass, field
 
 import numpy as np
+import yaml
 
 from .config import ConfigError, check_material, load_schema, load_yaml, validate
 from .neighbours import build_neighbours
@@ -60,6 +61,7 @@ class SpecimenModel:
     material_names: list
     bars: list = field(default_factory=list)  # dicts: name, size, area, y, z, length, material
     planes: np.ndarray = field(default_factory=lambda: np.full(3, np.nan))
+    h_ratio: float = 1.2  # smoothing length / spacing used to displace the concrete volume
 
     @property
     def rho0(self):
@@ -95,6 +97,11 @@ class SpecimenModel:
         return lines
 
 
+def symmetry_planes(model):
+    """Symmetry-plane coordinates on x, y, z (NaN: none) of a model extent."""
+    return np.array([0.0 if model != "full" else np.nan, 0.0 if model == "quarter" else np.nan, np.nan])
+
+
 def model_box(spec, model):
     """Lower and upper corner of the modelled part of the beam."""
     L, b, d = spec["length"], spec["width"], spec["depth"]
@@ -126,20 +133,7 @@ def build_specimen(spec, materials, spacing, model="quarter", h_ratio=1.2):
     material dicts (config/materials.yaml)."""
     spec = load_specimen(spec)
     lo, hi = model_box(spec, model)
-    names = [spec["concrete"]]
-    steels = [layer["material"] for layer in spec["longitudinal_bars"]] + [spec["stirrups"]["material"]]
-    for name in steels:
-        if name not in names:
-            names.append(name)
-    mats = []
-    for name in names:
-        if name not in materials:
-            raise ConfigError(f"material {name!r} named by specimen {spec['name']} is not in the "
-                              f"materials file; it has {sorted(materials)}")
-        mats.append(check_material(dict(materials[name]), where=f"materials.{name}", spacing=spacing))
-    if mats[0]["model"] not in ("concrete", "elastic"):
-        raise ConfigError(f"specimen key 'concrete' = {names[0]!r} is not allowed: its model is "
-                          f"{mats[0]['model']!r}; must be 'concrete' (or 'elastic' for verification runs)")
+    names, mats = _specimen_materials(spec, materials, spacing)
 
     Xc, vc = fitted_lattice(lo, hi, spacing)
     parts_X, parts_v, parts_m, parts_k, parts_b = [Xc], [np.full(len(Xc), vc)], [np.zeros(len(Xc), int)], \
@@ -150,8 +144,8 @@ def build_specimen(spec, materials, spacing, model="quarter", h_ratio=1.2):
         keep = np.all((points >= lo - 1e-12) & (points <= hi + 1e-12), axis=1)
         if not keep.any():
             return
-        bars.append({**info, "area": area, "kind": kind, "material": names.index(mat_name),
-                     "length": ds * int(keep.sum())})
+        bars.append({**info, "area": float(area), "kind": kind, "material": names.index(mat_name),
+                     "length": float(ds * int(keep.sum())), "z": float(info["z"])})
         parts_X.append(points[keep])
         parts_v.append(np.full(int(keep.sum()), area * ds))
         parts_m.append(np.full(int(keep.sum()), names.index(mat_name)))
@@ -192,9 +186,27 @@ def build_specimen(spec, materials, spacing, model="quarter", h_ratio=1.2):
     vol = np.concatenate(parts_v)
     kind = np.concatenate(parts_k)
     _displace_concrete(X, vol, kind, h_ratio * spacing)
-    planes = np.array([0.0 if model != "full" else np.nan, 0.0 if model == "quarter" else np.nan, np.nan])
     return SpecimenModel(spec, model, spacing, X, vol, np.concatenate(parts_m).astype(np.int32), kind,
-                         np.concatenate(parts_b), mats, names, bars, planes)
+                         np.concatenate(parts_b), mats, names, bars, symmetry_planes(model), h_ratio)
+
+
+def _specimen_materials(spec, materials, spacing):
+    """Names and validated dicts of the specimen's materials: concrete first, then the steels."""
+    names = [spec["concrete"]]
+    steels = [layer["material"] for layer in spec["longitudinal_bars"]] + [spec["stirrups"]["material"]]
+    for name in steels:
+        if name not in names:
+            names.append(name)
+    mats = []
+    for name in names:
+        if name not in materials:
+            raise ConfigError(f"material {name!r} named by specimen {spec['name']} is not in the "
+                              f"materials file; it has {sorted(materials)}")
+        mats.append(check_material(dict(materials[name]), where=f"materials.{name}", spacing=spacing))
+    if mats[0]["model"] not in ("concrete", "elastic"):
+        raise ConfigError(f"specimen key 'concrete' = {names[0]!r} is not allowed: its model is "
+                          f"{mats[0]['model']!r}; must be 'concrete' (or 'elastic' for verification runs)")
+    return names, mats
 
 
 def _displace_concrete(X, vol, kind, h):
@@ -233,4 +245,34 @@ def specimen_dataset(model):
         "bar_index": v("particle", model.bar, "1", "reinforcement line of the particle (-1: concrete)"),
     }, coords={"component": ("component", ["x", "y", "z"], {"long_name": "vector component"})},
         attrs={"material_names": ",".join(model.material_names), "model": model.model,
-               "spacing_m": model.spacing, "summary": "\n".join(model.summary())})
+               "spacing_m": model.spacing, "smoothing_length_ratio": model.h_ratio, "summary": "\n".join(model.summary()),
+               "specimen_config": yaml.safe_dump(model.spec, sort_keys=True),
+               "bars": yaml.safe_dump(model.bars, sort_keys=True)})
+
+
+def load_specimen_model(path, spec, materials, spacing, model, h_ratio):
+    """The particles written by ``sphrc specimen`` (``specimen_dataset``), checked against the
+    specimen, spacing and model extent they must belong to; materials as in build_specimen."""
+    import xarray as xr
+
+    spec = load_specimen(spec)
+    with xr.open_dataset(path) as ds:
+        stored = yaml.safe_load(ds.attrs["specimen_config"])
+        have = {"spacing": float(ds.attrs["spacing_m"]), "model": ds.attrs["model"],
+                "solver.smoothing_length_ratio": float(ds.attrs["smoothing_length_ratio"])}
+        want = {"spacing": spacing, "model": model, "solver.smoothing_length_ratio": h_ratio}
+        wrong = [(k, have[k], want[k]) for k in have
+                 if (have[k] != want[k] if isinstance(want[k], str) else not np.isclose(have[k], want[k]))]
+        if stored != yaml.safe_load(yaml.safe_dump(spec, sort_keys=True)):
+            wrong.append(("specimen", "the particles' specimen", "this specimen file"))
+        if wrong:
+            raise ConfigError(f"config key 'particles' = {str(path)!r} is not allowed: it was generated "
+                              "with " + ", ".join(f"{k} = {a!r} (this case: {b!r})" for k, a, b in wrong))
+        names, mats = _specimen_materials(spec, materials, spacing)
+        if ds.attrs["material_names"].split(",") != names:
+            raise ConfigError(f"config key 'particles' = {str(path)!r}: its materials "
+                              f"{ds.attrs['material_names']} differ from the specimen's {names}")
+        return SpecimenModel(spec, model, float(ds.attrs["spacing_m"]), ds.position.values.copy(),
+                             ds.volume.values.copy(), ds.material_index.values.astype(np.int32),
+                             ds.kind.values.copy(), ds.bar_index.values.copy(), mats, names,
+                             yaml.safe_load(ds.attrs["bars"]), symmetry_planes(model), h_ratio)

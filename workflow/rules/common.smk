@@ -1,17 +1,82 @@
-# Shared helpers: config validation (before any job runs) and run naming.
+# Shared helpers: config validation (before any job runs), run naming and resource estimates.
 
-from sphrc.config import load_yaml, validate
+from pathlib import Path
+
+from sphrc.config import ConfigError, load_yaml, validate
+from sphrc.impact import load_impact_case
+from sphrc.study import estimate_cost, label, load_histories, load_measurements, run_case
 
 validate(config, load_yaml(workflow.source_path("../schemas/config.schema.yaml")))
+STUDY = config["study"]
+SPECIMENS = {name: f"{config['specimen_dir']}/{name}.yaml" for name in STUDY["specimens"]}
+HEIGHTS = {label(h, "m"): h for h in STUDY["drop_heights"]}
+SPACINGS = {label(dx, "mm"): dx for dx in STUDY["spacings"]}
+EXPERIMENTS = {key: config["experiments"].get(key, f"resources/experiments/{key}.csv")
+               for key in ("measurements", "histories")}
+VERIFICATION = config["verification"]
+VERIFICATION_SPACING = {label(dx, "mm"): dx for dx in VERIFICATION["spacings"]}
+
+for name, path in SPECIMENS.items():
+    if not Path(path).is_file():
+        raise ConfigError(f"config key 'study.specimens' = {name!r} is not allowed: no file {path} "
+                          f"(specimen_dir = {config['specimen_dir']!r})")
+if not Path(config["materials_file"]).is_file():
+    raise ConfigError(f"config key 'materials_file' = {config['materials_file']!r} is not allowed: no such file")
+MATERIALS = load_yaml(config["materials_file"])["materials"]
+for key, path in EXPERIMENTS.items():
+    if Path(path).is_file():
+        (load_measurements if key == "measurements" else load_histories)(path)
 
 
-def spacing_label(dx):
-    """Spacing in mm as a file-name label, e.g. 0.0025 -> '2.5mm'."""
-    return f"{dx * 1e3:g}mm"
+def run_name(specimen, height, dx):
+    return f"{specimen}-H{height}-dx{dx}"
 
 
-SPACING = {spacing_label(dx): dx for dx in config["spacings"]}
+def impact_case(specimen, height, dx, particles=None):
+    """The case of one run (see sphrc.study.run_case)."""
+    return run_case(STUDY, SPECIMENS[specimen], HEIGHTS[height], SPACINGS[dx], config["materials_file"],
+                    particles, name=run_name(specimen, height, dx))
 
 
-def case_runs(wildcards):
-    return expand("results/runs/{case}/dx{dx}.nc", case=wildcards.case, dx=list(SPACING))
+RUNS = [(s, h, dx) for s in SPECIMENS for h in HEIGHTS for dx in SPACINGS]
+COST = {}
+for run in RUNS:  # every run's case is checked now, before any job starts
+    try:
+        COST[run] = estimate_cost(load_impact_case(impact_case(*run)), MATERIALS)
+    except ConfigError as err:
+        raise ConfigError(f"study run {run_name(*run)} (config key 'study'): {err}") from None
+
+
+def run_files(pattern):
+    return [pattern.format(specimen=s, height=h, dx=dx) for s, h, dx in RUNS]
+
+
+def run_runtime(wildcards):
+    """Minutes a simulation job asks for: particle-steps / throughput, plus set-up."""
+    n, steps = COST[(wildcards.specimen, wildcards.height, wildcards.dx)]
+    return int(5 + n * steps / config["throughput"] / 60)
+
+
+def run_mem_mb(wildcards):
+    """MB a simulation job asks for: measured ~300 MB at 8,500 particles; 10 kB per particle
+    for neighbours and state, plus the interpreter and numba."""
+    n, _ = COST[(wildcards.specimen, wildcards.height, wildcards.dx)]
+    return int(600 + n * 0.01)
+
+
+def verification_runs(wildcards):
+    return expand("results/verification/runs/{case}/dx{dx}.nc", case=wildcards.case, dx=list(VERIFICATION_SPACING))
+
+
+def study_figures():
+    names = ["displacement_histories", "force_histories", "peaks", "energy_budget"]
+    names += [f"damage_{s}" for s in SPECIMENS]
+    if len(SPACINGS) > 1:
+        names.append("convergence")
+    return expand("results/figures/study/{name}.{ext}", name=names, ext=["png", "pdf"])
+
+
+wildcard_constraints:
+    specimen="[A-Za-z0-9_-]+",
+    height="[0-9.]+m",
+    dx="[0-9.]+mm",

@@ -1,23 +1,25 @@
-# Figures of the runs against their reference answers.
+# The summary table of every run against the experiment (CSV and Markdown).
 
 
-rule plot_case:
+rule summarise_study:
     message:
-        "Figures of {wildcards.case}"
+        "Summary of the study against the experiment"
     input:
-        case=lambda w: config["cases"][w.case],
-        runs=case_runs,
+        study="results/study/histories.nc",
+        measurements=EXPERIMENTS["measurements"],
     output:
-        png=report("results/figures/{case}.png", caption="../report/case.rst", category="Runs"),
-        pdf="results/figures/{case}.pdf",
+        csv=report("results/report/summary.csv", caption="../report/summary.rst", category="Summary"),
+        md="results/report/summary.md",
+    params:
+        title=STUDY["name"],
     log:
-        "logs/plot_case/{case}.log",
+        "logs/summarise_study.log",
     benchmark:
-        "benchmarks/plot_case/{case}.tsv"
+        "benchmarks/summarise_study.tsv"
     resources:
         mem_mb=1000,
-        runtime=10,
+        runtime=5,
     conda:
         "../envs/sphrc.yaml"
     script:
-        "../scripts/plot_case.py"
+        "../scripts/summarise_study.py"

@@ -1,36 +1,94 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
 title: sphrc study configuration
-description: Which cases run, at which particle spacings, and with what resources.
+description: >-
+  The drop-weight study (specimens x drop heights x particle spacings), where the experiment's
+  values are, the verification cases, and what each job asks for. Lists replace the defaults
+  when a second file is given with --configfile; mappings are merged key by key.
 type: object
 additionalProperties: false
-required: [cases, spacings]
+required: [study]
 properties:
-  cases:
+  study:
     type: object
-    description: Case name -> case YAML file (see src/sphrc/schemas/case.schema.yaml).
-    minProperties: 1
-    additionalProperties: {type: string, description: "Path of the case file, relative to the working directory."}
-  spacings:
-    type: array
-    description: Particle spacings dx (m); every case runs at each, overriding geometry.spacing.
-    minItems: 1
-    items: {type: number, exclusiveMinimum: 0, description: "Particle spacing, m."}
-  materials_file:
-    type: string
-    default: config/materials.yaml
-    description: Materials file (materials + provenance) whose material-point responses are drawn.
+    description: The runs of the drop-weight study; every specimen runs at every drop height and spacing.
+    additionalProperties: false
+    required: [specimens, drop_heights, spacings]
+    properties:
+      name: {type: string, default: sphrc study, description: "Title of the study in the figures and the summary."}
+      specimens:
+        type: array
+        description: "Specimen names; each is the file {specimen_dir}/{name}.yaml."
+        minItems: 1
+        uniqueItems: true
+        items: {type: string, pattern: "^[A-Za-z0-9_-]+$", description: "Specimen name (letters, digits, _ and -)."}
+      drop_heights:
+        type: array
+        description: "Drop heights H of the striker, m (impact speed sqrt(2 g H))."
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, exclusiveMinimum: 0, maximum: 20, description: "Drop height, m."}
+      spacings:
+        type: array
+        description: "Particle spacings dx, m; several give the resolution-convergence figure."
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: "Particle spacing, m."}
+      model:
+        type: string
+        enum: [quarter, half, full]
+        default: quarter
+        description: "Modelled part of the beam (symmetry planes x = 0 and y = 0 for quarter)."
+      end_time: {type: number, exclusiveMinimum: 0, default: 0.04, description: "Simulated time of every run, s."}
+      output_interval: {type: number, exclusiveMinimum: 0, default: 1.0e-4, description: "Interval of the recorded histories and of the study's common time grid, s."}
+      residual_window: {type: number, exclusiveMinimum: 0, default: 0.01, description: "The residual displacement is the mean mid-span deflection over this last part of the run, s."}
+      snapshots:
+        type: array
+        items: {type: number, minimum: 0, description: "Snapshot time, s."}
+        default: []
+        description: "Times at which every run saves its particle fields (the end state is always saved)."
+      solver:
+        type: object
+        default: {}
+        description: "Solver settings of every run (cfl, artificial_viscosity, contact_stiffness, ...; see src/sphrc/schemas/case.schema.yaml)."
+  specimen_dir: {type: string, default: config/specimens, description: "Directory of the specimen files."}
+  materials_file: {type: string, default: config/materials.yaml, description: "Materials file (materials + provenance) the specimens name."}
+  experiments:
+    type: object
+    default: {}
+    description: Measured values the figures and the summary compare with (see resources/experiments/README.md).
+    additionalProperties: false
+    properties:
+      measurements: {type: string, default: resources/experiments/measurements.csv, description: "Tidy table of measured values (specimen, drop_height, quantity, value, unit, source)."}
+      histories: {type: string, default: resources/experiments/histories.csv, description: "Digitised measured histories (specimen, drop_height, quantity, time_ms, value, unit, source), overlaid on the figures."}
+  verification:
+    type: object
+    default: {}
+    description: Verification cases against analytic answers, run beside the study.
+    additionalProperties: false
+    properties:
+      cases:
+        type: object
+        default: {}
+        description: Case name -> case YAML file (see src/sphrc/schemas/case.schema.yaml).
+        additionalProperties: {type: string, description: "Path of the case file, relative to the working directory."}
+      spacings:
+        type: array
+        default: [5.0e-3]
+        minItems: 1
+        description: Particle spacings dx (m); every verification case runs at each, overriding geometry.spacing.
+        items: {type: number, exclusiveMinimum: 0, description: "Particle spacing, m."}
   threads:
     type: integer
     minimum: 1
     default: 2
-    description: Threads per simulation job (numba.set_num_threads).
-  mem_mb:
-    type: integer
-    minimum: 100
-    default: 2000
-    description: Memory a simulation job asks for, MB.
-  runtime:
-    type: integer
-    minimum: 1
-    default: 60
-    description: Wall-clock limit a simulation job asks for, minutes.
+    description: Threads per simulation job (numba.set_num_threads); Snakemake scales it down to the cores it has.
+  throughput:
+    type: number
+    exclusiveMinimum: 0
+    default: 4.0e+5
+    description: "Particle-steps per second of one simulation job, for its runtime request (measured about 8e5 on 2 cores; half that leaves a margin)."
+  checkpoint_minutes:
+    type: number
+    exclusiveMinimum: 0
+    default: 10
+    description: "Wall-clock minutes between checkpoints of a simulation job; a re-submitted job resumes from its latest checkpoint."

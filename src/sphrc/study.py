@@ -1,0 +1,266 @@
+"""Parametric drop-weight studies: the run cases of a study, per-run measurements on a common
+time grid, the aggregated study Dataset and the summary table against the experiment.
+
+A study crosses specimens x drop heights x particle spacings (``config/config.yaml``,
+described in ``workflow/schemas/config.schema.yaml``).
+"""
+
+import numpy as np
+import xarray as xr
+
+from .config import ConfigError, check_material
+
+# histories carried from each run to the study (all whole-beam values, see impact.py)
+HISTORIES = ("midspan_displacement", "impact_force", "support_reaction", "striker_displacement",
+             "striker_velocity", "kinetic_energy", "internal_energy", "elastic_energy", "plastic_work",
+             "damage_dissipation", "viscous_work", "contact_work", "gravity_work", "hourglass_work",
+             "energy_error", "max_damage")
+
+
+def label(value, unit):
+    """A number as a file-name label: label(0.025, 'mm') -> '25mm', label(0.15, 'm') -> '0.15m'."""
+    return f"{value * 1e3:g}mm" if unit == "mm" else f"{value:g}{unit}"
+
+
+def run_case(study, specimen_file, drop_height, spacing, materials_file, particles=None, name=None):
+    """The impact case (schemas/impact.schema.yaml) of one run of the study."""
+    case = {
+        "name": name or f"{specimen_file}-H{drop_height:g}-dx{spacing:g}",
+        "specimen": str(specimen_file),
+        "materials": str(materials_file),
+        "drop_height": float(drop_height),
+        "model": study["model"],
+        "spacing": float(spacing),
+        "snapshots": list(study["snapshots"]),
+        "solver": dict(study["solver"]),
+        "time": {"end": float(study["end_time"]), "output_interval": float(study["output_interval"])},
+    }
+    if particles is not None:
+        case["particles"] = str(particles)
+    return case
+
+
+def estimate_cost(case, materials):
+    """Particles and time steps of a run, estimated before it is built: the modelled box over
+    dx^3, and end time over dt = CFL h / c_max (c_max the largest P-wave speed)."""
+    from .impact import FACTOR
+    from .specimen import load_specimen
+
+    spec = load_specimen(case["specimen"])
+    dx = case["spacing"]
+    n = spec["length"] * spec["width"] * spec["depth"] / FACTOR[case["model"]] / dx ** 3
+    c_max = 0.0
+    for name, m in materials.items():
+        m = check_material(dict(m), where=f"materials.{name}", spacing=dx)
+        E, nu, rho = m["youngs_modulus"], m.get("poisson_ratio", 0.0), m["density"]
+        c_max = max(c_max, np.sqrt(E * (1 - nu) / ((1 + nu) * (1 - 2 * nu)) / rho))
+    solver = case.get("solver", {})
+    dt = solver.get("cfl", 0.3) * solver.get("smoothing_length_ratio", 1.2) * dx / c_max
+    return int(n), int(np.ceil(case["time"]["end"] / dt))
+
+
+# --- per-run post-processing ----------------------------------------------------------------
+def time_grid(end, interval):
+    """The study's common output times 0, interval, ..., end (s)."""
+    return np.arange(int(round(end / interval)) + 1) * interval
+
+
+def postprocess_run(ds, end, interval, residual_window):
+    """One run's histories on the common time grid (NaN after an early stop, never
+    extrapolated) and its measurements as scalar variables with units."""
+    t = time_grid(end, interval)
+    t_run = ds.time.values
+    out = {}
+    for name in HISTORIES:
+        values = np.interp(t, t_run, ds[name].values, left=np.nan, right=np.nan)
+        values[t > t_run[-1] * (1 + 1e-9)] = np.nan
+        out[name] = ("time", values, dict(ds[name].attrs))
+    complete = str(ds.attrs.get("status", "complete")) == "complete"
+    w = ds.midspan_displacement
+    f = ds.impact_force
+    tail = w.where(ds.time >= t_run[-1] - residual_window, drop=True)
+    long_enough = complete and t_run[-1] >= 2 * residual_window
+    reaction = ds.support_reaction
+    drop_energy = float(ds.attrs["drop_energy_J"]) if "drop_energy_J" in ds.attrs else np.nan
+
+    def scalar(value, units, long_name):
+        return ((), float(value), {"units": units, "long_name": long_name})
+
+    out.update(
+        peak_midspan_displacement=scalar(w.max(), "m", "largest mid-span deflection"),
+        time_to_peak_displacement=scalar(t_run[int(np.argmax(w.values))], "s", "time of the largest mid-span deflection"),
+        residual_midspan_displacement=scalar(tail.mean() if long_enough else np.nan, "m",
+                                             f"mean mid-span deflection over the last {residual_window:g} s "
+                                             "(NaN if the run stopped early or is shorter than twice that)"),
+        residual_oscillation=scalar((tail.max() - tail.min()) / 2 if long_enough else np.nan, "m",
+                                    "half the peak-to-peak mid-span deflection in the residual window"),
+        peak_impact_force=scalar(f.max(), "N", "largest striker-beam contact force"),
+        time_to_peak_force=scalar(t_run[int(np.argmax(f.values))], "s", "time of the largest contact force"),
+        impact_impulse=scalar(np.trapezoid(f.values, f.time.values), "N s",
+                              "time integral of the striker-beam contact force"),
+        peak_support_reaction=scalar(reaction.max(), "N", "largest total support reaction (upwards)"),
+        max_damage_end=scalar(ds.max_damage[-1], "1", "largest tensile damage at the end of the run"),
+        drop_energy=scalar(drop_energy, "J", "kinetic energy of the striker at impact, m v^2 / 2"),
+        max_energy_error=scalar(np.abs(ds.energy_error).max(), "J", "largest energy-balance error"),
+        rigid_plastic_deflection=scalar(ds.attrs.get("rigid_plastic_deflection_m", np.nan), "m",
+                                        "rigid-plastic estimate m g H / P_collapse of the peak deflection"),
+        static_collapse_load=scalar(ds.attrs.get("static_collapse_load_N", np.nan), "N",
+                                    "static collapse load 4 M_p / L from the section analysis"),
+        impact_speed=scalar(ds.attrs["impact_speed_m_s"], "m s-1", "striker speed at impact sqrt(2 g H)"),
+        particles=scalar(ds.attrs.get("particles", np.nan), "1", "particles in the modelled part"),
+        steps=scalar(ds.attrs.get("steps", np.nan), "1", "time steps taken"),
+        wall_time=scalar(ds.attrs.get("wall_time_s", np.nan), "s", "wall-clock time of the time loop"),
+        complete=scalar(complete, "1", "1 if the run reached its end time, 0 if it stopped early"),
+    )
+    coords = {"time": ("time", t, {"units": "s", "long_name": "simulated time", "standard_name": "time"})}
+    keep = ("specimen", "model", "drop_height_m", "spacing_m", "status", "sphrc_version", "git_revision",
+            "numba_threads")
+    return xr.Dataset(out, coords=coords, attrs={k: ds.attrs[k] for k in keep if k in ds.attrs})
+
+
+def aggregate(runs):
+    """One Dataset over (specimen, drop_height, spacing, time) from postprocessed runs."""
+    parts = []
+    for ds in runs:
+        coords = {"specimen": [str(ds.attrs["specimen"])], "drop_height": [float(ds.attrs["drop_height_m"])],
+                  "spacing": [float(ds.attrs["spacing_m"])]}
+        parts.append(ds.expand_dims(coords))
+    out = xr.combine_by_coords(parts, combine_attrs="override", join="outer")  # variable attrs from the first run
+    out = out.reindex(specimen=list(dict.fromkeys(str(ds.attrs["specimen"]) for ds in runs)))  # study order
+    out.attrs = {}
+    out.specimen.attrs.update(long_name="specimen (Fujikake et al. 2009)")
+    out.drop_height.attrs.update(units="m", long_name="drop height of the striker")
+    out.spacing.attrs.update(units="m", long_name="particle spacing")
+    if out.sizes["specimen"] * out.sizes["drop_height"] * out.sizes["spacing"] != len(runs):
+        raise ValueError(f"{len(runs)} runs do not fill the specimen x drop_height x spacing grid")
+    return out
+
+
+# --- measured values -------------------------------------------------------------------------
+QUANTITIES = {  # quantity: {unit: factor to SI}
+    "peak_midspan_displacement": {"mm": 1e-3, "m": 1.0},
+    "residual_midspan_displacement": {"mm": 1e-3, "m": 1.0},
+    "time_to_peak_displacement": {"ms": 1e-3, "s": 1.0},
+    "peak_impact_force": {"kN": 1e3, "N": 1.0},
+    "peak_support_reaction": {"kN": 1e3, "N": 1.0},
+    "impact_impulse": {"N s": 1.0, "kN ms": 1.0},
+    "impact_speed": {"m/s": 1.0, "m s-1": 1.0},
+    "drop_mass": {"kg": 1.0},
+}
+MEASUREMENT_COLUMNS = ["specimen", "drop_height", "quantity", "value", "unit", "source"]
+HISTORY_QUANTITIES = {"midspan_displacement": {"mm": 1e-3, "m": 1.0},
+                      "impact_force": {"kN": 1e3, "N": 1.0},
+                      "support_reaction": {"kN": 1e3, "N": 1.0}}
+HISTORY_COLUMNS = ["specimen", "drop_height", "quantity", "time_ms", "value", "unit", "source"]
+
+
+def _read_table(path, columns, quantities):
+    import pandas as pd
+
+    df = pd.read_csv(path, comment="#", skipinitialspace=True, dtype={"unit": str, "source": str})
+    missing = [c for c in columns if c not in df.columns]
+    if missing:
+        raise ConfigError(f"{path}: missing columns {missing}; the columns are {columns}")
+    for row, r in df.iterrows():
+        where = f"{path} row {row + 2}"  # +1 for the header, +1 for 1-based lines (comments excluded)
+        if r.quantity not in quantities:
+            raise ConfigError(f"{where}: column 'quantity' = {r.quantity!r} is not allowed; allowed: "
+                              f"{sorted(quantities)}")
+        if pd.notna(r.value) and r.unit not in quantities[r.quantity]:
+            raise ConfigError(f"{where}: column 'unit' = {r.unit!r} is not allowed for {r.quantity}; "
+                              f"allowed: {sorted(quantities[r.quantity])}")
+        if pd.notna(r.value) and (pd.isna(r.source) or not str(r.source).strip()):
+            raise ConfigError(f"{where}: a value needs a 'source' (where it was read from)")
+    df["si_value"] = [v * quantities[q].get(u, np.nan) if np.isfinite(v) else np.nan
+                      for q, v, u in zip(df.quantity, df.value.astype(float), df.unit)]
+    return df
+
+
+def load_measurements(path):
+    """The measured values (tidy CSV: specimen, drop_height, quantity, value, unit, source) with
+    an added ``si_value`` column; an empty value means not known."""
+    return _read_table(path, MEASUREMENT_COLUMNS, QUANTITIES)
+
+
+def load_histories(path):
+    """Digitised measured histories (tidy CSV: specimen, drop_height, quantity, time_ms, value,
+    unit, source), ``si_value`` and ``time`` (s) added."""
+    df = _read_table(path, HISTORY_COLUMNS, HISTORY_QUANTITIES)
+    df["time"] = df.time_ms.astype(float) * 1e-3
+    return df
+
+
+def measured(df, specimen, drop_height, quantity):
+    """The measured SI value and its source, or (NaN, None) when no value exists."""
+    sel = df[(df.specimen == specimen) & np.isclose(df.drop_height.astype(float), drop_height)
+             & (df.quantity == quantity) & df.si_value.notna()]
+    if sel.empty:
+        return np.nan, None
+    return float(sel.si_value.iloc[0]), str(sel.source.iloc[0])
+
+
+# --- summary -----------------------------------------------------------------------------------
+SUMMARY = [  # (variable, column, scale to the column's unit)
+    ("impact_speed", "impact_speed_m_s", 1.0),
+    ("peak_midspan_displacement", "peak_displacement_mm", 1e3),
+    ("time_to_peak_displacement", "time_to_peak_ms", 1e3),
+    ("residual_midspan_displacement", "residual_displacement_mm", 1e3),
+    ("peak_impact_force", "peak_impact_force_kN", 1e-3),
+    ("impact_impulse", "impact_impulse_Ns", 1.0),
+    ("peak_support_reaction", "peak_support_reaction_kN", 1e-3),
+    ("rigid_plastic_deflection", "rigid_plastic_estimate_mm", 1e3),
+]
+COMPARED = [("peak_midspan_displacement", "mm", 1e3), ("residual_midspan_displacement", "mm", 1e3),
+            ("time_to_peak_displacement", "ms", 1e3), ("peak_impact_force", "kN", 1e-3),
+            ("peak_support_reaction", "kN", 1e-3), ("impact_impulse", "N s", 1.0), ("impact_speed", "m/s", 1.0)]
+
+
+def summary_table(study, measurements):
+    """One row per run with its measurements (``SUMMARY`` columns), and one row per compared
+    quantity and run: simulated, measured (NaN where the experiment has no value), relative
+    difference and source. Returns (runs, comparisons) DataFrames."""
+    import pandas as pd
+
+    rows, comparisons = [], []
+    for sp in study.specimen.values:
+        for h in study.drop_height.values:
+            for dx in study.spacing.values:
+                run = study.sel(specimen=sp, drop_height=h, spacing=dx)
+                key = {"specimen": str(sp), "drop_height_m": float(h), "spacing_mm": float(dx) * 1e3}
+                row = {**key, "complete": bool(run.complete)}
+                for var, col, scale in SUMMARY:
+                    row[col] = float(run[var]) * scale
+                missing = []
+                for var, unit, scale in COMPARED:
+                    value, source = measured(measurements, str(sp), float(h), var)
+                    sim = float(run[var]) * scale
+                    comparisons.append({**key, "quantity": var, "unit": unit, "simulated": sim,
+                                        "measured": value * scale, "difference_percent": 100 * (sim / (value * scale) - 1),
+                                        "source": source or ""})
+                    if source is None:
+                        missing.append(var)
+                row["no_measured_value"] = ", ".join(missing)
+                rows.append(row)
+    return pd.DataFrame(rows), pd.DataFrame(comparisons)
+
+
+def write_summary(runs, comparisons, csv_path, md_path, title):
+    """The run table as CSV (with the comparisons' measured values and differences as extra
+    columns) and both tables as Markdown, followed by the comparisons that had no value."""
+    wide = comparisons.pivot_table(index=["specimen", "drop_height_m", "spacing_mm"], columns="quantity",
+                                   values=["measured", "difference_percent"], dropna=False, sort=False)
+    units = {q: u.replace(" ", "").replace("/", "_") for q, u, _ in COMPARED}
+    wide.columns = [f"measured_{q}_{units[q]}" if stat == "measured" else f"difference_{q}_percent"
+                    for stat, q in wide.columns]
+    runs.merge(wide.reset_index(), on=["specimen", "drop_height_m", "spacing_mm"]).to_csv(
+        csv_path, index=False, float_format="%.6g")
+    have = comparisons[comparisons.measured.notna()]
+    lacking = runs[runs.no_measured_value != ""]
+    notes = "\n".join(f"- {r.specimen}, H = {r.drop_height_m:g} m, dx = {r.spacing_mm:g} mm: {r.no_measured_value}"
+                       for r in lacking.itertuples())
+    with open(md_path, "w") as fh:
+        fh.write(f"# {title}\n\n## Runs\n\n{runs.drop(columns='no_measured_value').to_markdown(index=False, floatfmt='.4g')}\n\n"
+                 "## Against the experiment\n\n"
+                 + (have.to_markdown(index=False, floatfmt=".4g") if len(have) else "No run had a measured value to compare with.")
+                 + "\n\n## Comparisons without a measured value\n\n"
+                 + (notes or "none: every comparison had a measured value") + "\n")

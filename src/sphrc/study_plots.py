@@ -1,0 +1,249 @@
+"""Figures of a drop-weight study (the aggregated Dataset of ``study.aggregate``), in the style
+of ``plots.STYLE``: mid-span displacement, force and reaction histories, peaks against drop
+height, energy budget, damage side views and resolution convergence. Measured values and
+digitised histories are drawn in black where they exist."""
+
+import numpy as np
+import pandas as pd
+import xarray as xr
+
+from .plots import STYLE, plt
+from .study import measured
+
+EXPERIMENT = {"color": "k", "ls": "none", "marker": "o", "ms": 3, "mfc": "none"}
+
+
+def _save(fig, png, pdf):
+    fig.savefig(png)
+    fig.savefig(pdf)
+    plt.close(fig)
+
+
+def _panels(ds, rows=1, height=3.2):
+    n = ds.sizes["specimen"]
+    fig, ax = plt.subplots(rows, n, figsize=(4.6 * n, height * rows), squeeze=False, constrained_layout=True)
+    return fig, ax
+
+
+def _finest(ds):
+    return ds.sel(spacing=ds.spacing.min())
+
+
+def _colours(ds):
+    return {float(h): f"C{k}" for k, h in enumerate(ds.drop_height.values)}
+
+
+def _overlay(a, histories, specimen, height, quantity, scale, colour):
+    if histories is None:
+        return 0
+    sel = histories[(histories.specimen == specimen) & np.isclose(histories.drop_height.astype(float), height)
+                    & (histories.quantity == quantity) & histories.si_value.notna()]
+    if len(sel):
+        a.plot(sel.time * 1e3, sel.si_value * scale, **{**EXPERIMENT, "mec": colour},
+               label=f"experiment H = {height:g} m")
+    return len(sel)
+
+
+def _no_data_note(a, found):
+    if not found:
+        a.text(0.98, 0.02, "no measured history available", transform=a.transAxes, ha="right",
+               va="bottom", fontsize=7, color="0.4")
+
+
+def plot_displacement_histories(ds, histories, png, pdf):
+    """Mid-span deflection against time, one panel per specimen, one line per drop height
+    (finest spacing), digitised measured histories overlaid."""
+    fine, colours = _finest(ds), _colours(ds)
+    with plt.rc_context(STYLE):
+        fig, ax = _panels(ds)
+        for a, sp in zip(ax[0], ds.specimen.values):
+            found = 0
+            for h in ds.drop_height.values:
+                run = fine.sel(specimen=sp, drop_height=h)
+                a.plot(run.time * 1e3, run.midspan_displacement * 1e3, color=colours[float(h)], label=f"H = {h:g} m")
+                found += _overlay(a, histories, sp, float(h), "midspan_displacement", 1e3, colours[float(h)])
+            _no_data_note(a, found)
+            a.set(xlabel="time (ms)", ylabel="mid-span displacement (mm)",
+                  title=f"{sp}: mid-span displacement (dx = {float(fine.spacing) * 1e3:g} mm)")
+            a.legend(fontsize=7)
+        _save(fig, png, pdf)
+
+
+def plot_force_histories(ds, histories, png, pdf):
+    """Impact force (striker on beam) and total support reaction against time."""
+    fine, colours = _finest(ds), _colours(ds)
+    with plt.rc_context(STYLE):
+        fig, ax = _panels(ds, rows=2)
+        for col, sp in enumerate(ds.specimen.values):
+            for row, (var, title) in enumerate([("impact_force", "impact force"),
+                                                ("support_reaction", "support reaction (both supports)")]):
+                a, found = ax[row, col], 0
+                for h in ds.drop_height.values:
+                    run = fine.sel(specimen=sp, drop_height=h)
+                    a.plot(run.time * 1e3, run[var] / 1e3, color=colours[float(h)], lw=0.9, label=f"H = {h:g} m")
+                    found += _overlay(a, histories, sp, float(h), var, 1e-3, colours[float(h)])
+                _no_data_note(a, found)
+                a.set(xlabel="time (ms)", ylabel=f"{title} (kN)", title=f"{sp}: {title}")
+                a.legend(fontsize=7)
+        _save(fig, png, pdf)
+
+
+def plot_peaks(ds, measurements, png, pdf):
+    """Peak and residual mid-span deflection against drop height: simulation at every spacing,
+    the rigid-plastic estimate m g H / P_collapse, and measured values where they exist."""
+    with plt.rc_context(STYLE):
+        fig, ax = _panels(ds, height=3.6)
+        spacings = sorted(ds.spacing.values, reverse=True)
+        for a, sp in zip(ax[0], ds.specimen.values):
+            H = ds.drop_height.values
+            for k, dx in enumerate(spacings):
+                run = ds.sel(specimen=sp, spacing=dx)
+                alpha = 0.4 + 0.6 * (k + 1) / len(spacings)
+                a.plot(H, run.peak_midspan_displacement * 1e3, "o-", color="C0", alpha=alpha,
+                       label=f"peak, SPH dx = {dx * 1e3:g} mm")
+                a.plot(H, run.residual_midspan_displacement * 1e3, "s--", color="C1", alpha=alpha,
+                       label=f"residual, SPH dx = {dx * 1e3:g} mm")
+            rp = ds.rigid_plastic_deflection.sel(specimen=sp).isel(spacing=0)
+            a.plot(H, rp * 1e3, ":", color="k", label="rigid-plastic estimate m g H / P")
+            missing = []
+            for var, marker, name in [("peak_midspan_displacement", "o", "peak"),
+                                      ("residual_midspan_displacement", "s", "residual")]:
+                vals = np.array([measured(measurements, str(sp), float(h), var)[0] for h in H])
+                if np.isfinite(vals).any():
+                    a.plot(H, vals * 1e3, marker, color="k", ls="none", label=f"{name}, experiment")
+                else:
+                    missing.append(name)
+            if missing:
+                a.text(0.02, 0.98, "no measured " + " or ".join(missing) + " value", transform=a.transAxes,
+                       va="top", fontsize=7, color="0.4")
+            a.set(xlabel="drop height H (m)", ylabel="mid-span displacement (mm)", title=f"{sp}: peak and residual")
+            a.set_xlim(0, H.max() * 1.08)
+            a.set_ylim(bottom=0)
+            a.legend(fontsize=6, loc="lower right")
+        _save(fig, png, pdf)
+
+
+ENERGY_PARTS = [  # label, expression on a run, colour
+    ("kinetic", lambda r: r.kinetic_energy, "C0"),
+    ("elastic (recoverable)", lambda r: r.elastic_energy, "C2"),
+    ("plastic work", lambda r: r.plastic_work, "C3"),
+    ("tensile damage", lambda r: r.damage_dissipation, "C1"),
+    ("artificial viscosity", lambda r: -r.viscous_work, "C7"),
+    ("contact", lambda r: -r.contact_work, "C4"),
+    ("hourglass control", lambda r: -r.hourglass_work, "C8"),
+]
+
+
+def _energy_input(r):
+    """Drop energy plus the work of gravity: what the parts must add up to."""
+    return r.drop_energy + r.gravity_work
+
+
+def plot_energy_budget(ds, png, pdf):
+    """Where the drop energy goes: the parts against time at the largest drop height (stacked,
+    with the input as a line), and their shares at the end of each run."""
+    fine = _finest(ds)
+    with plt.rc_context(STYLE):
+        fig, ax = _panels(ds, rows=2, height=3.3)
+        for col, sp in enumerate(ds.specimen.values):
+            run = fine.sel(specimen=sp, drop_height=ds.drop_height.max())
+            t = run.time.values * 1e3
+            parts = [np.nan_to_num(f(run).values, nan=0.0) for _, f, _ in ENERGY_PARTS]
+            valid = np.isfinite(run.kinetic_energy.values)
+            ax[0, col].stackplot(t[valid], *[p[valid] for p in parts], labels=[n for n, _, _ in ENERGY_PARTS],
+                                 colors=[c for _, _, c in ENERGY_PARTS], alpha=0.8)
+            ax[0, col].plot(t, _energy_input(run), "k--", lw=1, label="drop energy + gravity work")
+            ax[0, col].set(xlabel="time (ms)", ylabel="energy (J, whole beam)",
+                           title=f"{sp}, H = {float(run.drop_height):g} m: energy budget")
+            ax[0, col].legend(fontsize=6, loc="lower right")
+            H = ds.drop_height.values
+            bottom = np.zeros(len(H))
+            for name, f, c in ENERGY_PARTS:
+                share = np.array([_share(fine.sel(specimen=sp, drop_height=h), f) for h in H])
+                ax[1, col].bar(np.arange(len(H)), share, bottom=bottom, color=c, label=name)
+                bottom += share
+            ax[1, col].set_xticks(np.arange(len(H)), [f"{h:g}" for h in H])
+            ax[1, col].set(xlabel="drop height H (m)", ylabel="share of the input at the end (%)",
+                           title=f"{sp}: energy at the end of the run")
+        _save(fig, png, pdf)
+
+
+def _share(run, f):
+    last = int(np.flatnonzero(np.isfinite(run.kinetic_energy.values))[-1])
+    return 100 * float(f(run).isel(time=last) / _energy_input(run).isel(time=last))
+
+
+def face_view(run):
+    """The final state of the concrete as (x, z) grids on the lattice columns: deformed
+    coordinates and crack damage (largest over the three crack normals) of the side face
+    y = max, the face a photograph of the test shows, and the largest compaction -eps_v^p
+    through the width (crushing under the striker starts at the mid-plane). Mirrored about
+    mid-span (x = 0) unless the run modelled the whole beam. ``run`` is one run's output."""
+    concrete = run.material_index.values == 0
+    X = run.reference_position.values[concrete]
+    x = X + run.displacement.values[concrete]
+    df = pd.DataFrame({"X": np.round(X[:, 0], 9), "Z": np.round(X[:, 2], 9), "x": x[:, 0], "z": x[:, 2],
+                       "damage": run.damage.values[concrete].max(axis=1),
+                       "compaction": -run.volumetric_plastic_strain.values[concrete]})
+    face = df[np.isclose(X[:, 1], X[:, 1].max())]
+    grids = {k: face.pivot(index="Z", columns="X", values=k).values for k in ("x", "z", "damage")}
+    grids["compaction"] = df.pivot_table(index="Z", columns="X", values="compaction", aggfunc="max").values
+    if run.attrs.get("model", "quarter") != "full":
+        grids = {k: np.concatenate([(-g if k == "x" else g)[:, ::-1], g], axis=1) for k, g in grids.items()}
+    return grids
+
+
+def plot_damage(run_files, png, pdf):
+    """Side views of the final state, one row per run (whole span, deformation at true
+    scale): tensile crack damage (paper Fig. 3) and compaction, the crushing under the striker
+    (paper Fig. 5)."""
+    runs = [xr.open_dataset(f) for f in run_files]
+    with plt.rc_context(STYLE):
+        fig, ax = plt.subplots(len(runs), 2, figsize=(13, 1.7 * len(runs) + 0.9), squeeze=False,
+                               constrained_layout=True)
+        for row, run in enumerate(runs):
+            g = face_view(run)
+            what = (f"{run.attrs['specimen']}, H = {float(run.attrs['drop_height_m']):g} m, "
+                    f"t = {float(run.time[-1]) * 1e3:.0f} ms")
+            for col, (var, cmap, vmax, title) in enumerate([
+                    ("damage", "inferno_r", 1.0, "crack damage, side face"),
+                    ("compaction", "viridis_r", max(float(np.nanmax(g["compaction"])), 1e-6),
+                     "compaction -eps_v^p, max through width")]):
+                a = ax[row, col]
+                mesh = a.pcolormesh(g["x"] * 1e3, g["z"] * 1e3, g[var], cmap=cmap, vmin=0, vmax=vmax,
+                                    shading="nearest")
+                fig.colorbar(mesh, ax=a, shrink=0.9, pad=0.01)
+                a.set(aspect="equal", ylabel="z (mm)", title=f"{what}: {title}")
+                a.grid(False)
+                if row == len(runs) - 1:
+                    a.set_xlabel("x from mid-span (mm)")
+        fig.suptitle("Side views at the end of the run (deformation at true scale)")
+        _save(fig, png, pdf)
+    for run in runs:
+        run.close()
+
+
+def plot_convergence(ds, png, pdf):
+    """Resolution convergence: peak mid-span deflection against spacing for every drop
+    height, and the deflection history at the largest drop height at every spacing."""
+    with plt.rc_context(STYLE):
+        fig, ax = _panels(ds, rows=2)
+        colours = _colours(ds)
+        dx = ds.spacing.values * 1e3
+        for col, sp in enumerate(ds.specimen.values):
+            for h in ds.drop_height.values:
+                peaks = ds.peak_midspan_displacement.sel(specimen=sp, drop_height=h) * 1e3
+                ax[0, col].plot(dx, peaks, "o-", color=colours[float(h)], label=f"H = {h:g} m")
+            ax[0, col].set(xlabel="particle spacing dx (mm)", ylabel="peak mid-span displacement (mm)",
+                           title=f"{sp}: peak against resolution")
+            ax[0, col].set_xlim(0, dx.max() * 1.1)
+            ax[0, col].legend(fontsize=7)
+            top = ds.sel(specimen=sp, drop_height=ds.drop_height.max())
+            for k, s in enumerate(ds.spacing.values):
+                run = top.sel(spacing=s)
+                ax[1, col].plot(run.time * 1e3, run.midspan_displacement * 1e3, color=f"C{k}",
+                                label=f"dx = {s * 1e3:g} mm")
+            ax[1, col].set(xlabel="time (ms)", ylabel="mid-span displacement (mm)",
+                           title=f"{sp}, H = {float(top.drop_height):g} m: history at each spacing")
+            ax[1, col].legend(fontsize=7)
+        _save(fig, png, pdf)

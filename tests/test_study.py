@@ -1,0 +1,150 @@
+"""Study post-processing against analytic signals; aggregation; experiment tables; figures."""
+
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+import pytest
+import xarray as xr
+from numpy.testing import assert_allclose
+
+from sphrc.config import ConfigError
+from sphrc.study import (HISTORIES, aggregate, load_histories, load_measurements, postprocess_run, summary_table,
+                         write_summary)
+from sphrc.study_plots import _overlay, face_view
+
+ROOT = Path(__file__).resolve().parents[1]
+T_PEAK, W_PEAK, W_RES, TAU, F0 = 0.008, 0.020, 0.012, 0.004, 2.0e5
+
+
+def synthetic_run(specimen="S1616", height=1.2, dx=0.025, end=0.04, dt=1e-5, status="complete"):
+    """A run whose measurements are known in closed form: the deflection rises as a half sine
+    to W_PEAK at T_PEAK, falls to W_RES and then oscillates about it with whole periods in the
+    last 10 ms; the contact force is a half sine F0 sin(pi t / TAU) (impulse 2 F0 TAU / pi)."""
+    t = np.arange(int(round(end / dt)) + 1) * dt
+    w = np.where(t < T_PEAK, W_PEAK * np.sin(np.pi * t / (2 * T_PEAK)),
+                 W_RES + (W_PEAK - W_RES) * np.cos(np.pi * np.minimum(t - T_PEAK, 0.004) / 0.008))
+    w = np.where(t > T_PEAK + 0.004, W_RES + 5e-4 * np.sin(2 * np.pi * (t - T_PEAK - 0.004) / 0.002), w)
+    f = np.where(t < TAU, F0 * np.sin(np.pi * t / TAU), 0.0)
+    data = {name: ("time", np.zeros_like(t), {"units": "J", "long_name": name}) for name in HISTORIES}
+    data["midspan_displacement"] = ("time", w, {"units": "m", "long_name": "mid-span deflection"})
+    data["impact_force"] = ("time", f, {"units": "N", "long_name": "contact force"})
+    data["support_reaction"] = ("time", 0.5 * f, {"units": "N", "long_name": "reaction"})
+    attrs = {"specimen": specimen, "drop_height_m": height, "spacing_m": dx, "status": status,
+             "impact_speed_m_s": np.sqrt(2 * 9.81 * height), "drop_energy_J": 400 * 9.81 * height,
+             "rigid_plastic_deflection_m": 0.05, "static_collapse_load_N": 1e5, "particles": 100, "steps": 10}
+    return xr.Dataset(data, coords={"time": ("time", t, {"units": "s"})}, attrs=attrs)
+
+
+def test_measurements_of_analytic_signals():
+    # peak, its time, residual (mean over the last 10 ms of whole oscillation periods),
+    # impulse of a half sine (2 F0 tau / pi): sampled at 1e-5 s the trapezoidal impulse and the
+    # sampled peak time are exact to 1e-5 relative / one sample
+    ds = postprocess_run(synthetic_run(), end=0.04, interval=1e-4, residual_window=0.01)
+    assert_allclose(float(ds.peak_midspan_displacement), W_PEAK, rtol=1e-6)
+    assert_allclose(float(ds.time_to_peak_displacement), T_PEAK, atol=1e-5)
+    assert_allclose(float(ds.residual_midspan_displacement), W_RES, rtol=1e-3)
+    assert_allclose(float(ds.residual_oscillation), 5e-4, rtol=1e-3)
+    assert_allclose(float(ds.impact_impulse), 2 * F0 * TAU / np.pi, rtol=1e-5)
+    assert_allclose(float(ds.peak_impact_force), F0, rtol=1e-6)
+    assert ds.sizes["time"] == 401 and all("units" in ds[v].attrs for v in ds.data_vars)
+
+
+def test_an_early_stop_gives_nan_after_it_and_no_residual():
+    run = synthetic_run(status="unstable: ...").isel(time=slice(0, 2001))  # stops at 20 ms
+    ds = postprocess_run(run, end=0.04, interval=1e-4, residual_window=0.01)
+    w = ds.midspan_displacement.values
+    assert np.isfinite(w[ds.time.values <= 0.02]).all() and np.isnan(w[ds.time.values > 0.02 + 1e-9]).all()
+    assert np.isnan(float(ds.residual_midspan_displacement)) and float(ds.complete) == 0.0
+
+
+def study(heights=(0.3, 1.2), specimens=("S1616", "S1322"), spacings=(0.025,)):
+    runs = [postprocess_run(synthetic_run(s, h, dx), 0.04, 1e-4, 0.01)
+            for s in specimens for h in heights for dx in spacings]
+    return aggregate(runs)
+
+
+def test_aggregate_dimensions_order_and_units():
+    ds = study(spacings=(0.025, 0.0125))
+    assert dict(ds.sizes) == {"specimen": 2, "drop_height": 2, "spacing": 2, "time": 401}
+    assert list(ds.specimen.values) == ["S1616", "S1322"]  # the study's order, not sorted
+    assert ds.midspan_displacement.dims == ("specimen", "drop_height", "spacing", "time")
+    for name in list(ds.data_vars) + ["drop_height", "spacing", "time"]:
+        assert "units" in ds[name].attrs, name
+
+
+def test_aggregate_refuses_an_incomplete_grid():
+    runs = [postprocess_run(synthetic_run(s, h), 0.04, 1e-4, 0.01) for s, h in
+            [("S1616", 0.3), ("S1616", 1.2), ("S1322", 0.3)]]
+    with pytest.raises(ValueError):
+        aggregate(runs)
+
+
+def test_shipped_experiment_tables_have_a_source_for_every_value():
+    m = load_measurements(ROOT / "resources" / "experiments" / "measurements.csv")
+    assert (m.source[m.value.notna()].str.len() > 0).all()
+    h = load_histories(ROOT / "resources" / "experiments" / "histories.csv")
+    assert list(h.columns[:7]) == ["specimen", "drop_height", "quantity", "time_ms", "value", "unit", "source"]
+
+
+@pytest.mark.parametrize("row, message", [
+    ("S1616,1.2,peak_midspan_displacement,30,inch,Fig. 9", "column 'unit' = 'inch' is not allowed"),
+    ("S1616,1.2,peak_deflection,30,mm,Fig. 9", "column 'quantity' = 'peak_deflection' is not allowed"),
+    ("S1616,1.2,peak_midspan_displacement,30,mm,", "a value needs a 'source'"),
+])
+def test_bad_measurement_rows_are_named(tmp_path, row, message):
+    path = tmp_path / "m.csv"
+    path.write_text("specimen,drop_height,quantity,value,unit,source\n" + row + "\n")
+    with pytest.raises(ConfigError, match="row 2") as err:
+        load_measurements(path)
+    assert message in str(err.value)
+
+
+def test_summary_compares_where_a_value_exists(tmp_path):
+    # a made-up measured value in a scratch table (not project data): 25 mm peak for S1616 at
+    # 1.2 m; the synthetic peak is 20 mm, so the difference is -20 %
+    path = tmp_path / "m.csv"
+    path.write_text("specimen,drop_height,quantity,value,unit,source\n"
+                    "S1616,1.2,peak_midspan_displacement,25,mm,test value\n")
+    runs, comparisons = summary_table(study(), load_measurements(path))
+    row = comparisons[(comparisons.specimen == "S1616") & (comparisons.drop_height_m == 1.2)
+                      & (comparisons.quantity == "peak_midspan_displacement")].iloc[0]
+    assert_allclose([row.simulated, row.measured, row.difference_percent], [20.0, 25.0, -20.0])
+    assert comparisons.measured.notna().sum() == 1
+    assert "peak_midspan_displacement" not in runs.no_measured_value[(runs.specimen == "S1616") & (runs.drop_height_m == 1.2)].iloc[0]
+    write_summary(runs, comparisons, tmp_path / "s.csv", tmp_path / "s.md", "test")
+    csv = pd.read_csv(tmp_path / "s.csv")
+    assert len(csv) == 4 and "measured_peak_midspan_displacement_mm" in csv.columns
+    text = (tmp_path / "s.md").read_text()
+    assert "test value" in text and "Comparisons without a measured value" in text
+
+
+def test_overlay_draws_digitised_history(tmp_path):
+    path = tmp_path / "h.csv"
+    path.write_text("specimen,drop_height,quantity,time_ms,value,unit,source\n"
+                    "S1616,1.2,midspan_displacement,1.0,5.0,mm,test\nS1616,1.2,midspan_displacement,2.0,9.0,mm,test\n")
+    fig, ax = plt.subplots()
+    assert _overlay(ax, load_histories(path), "S1616", 1.2, "midspan_displacement", 1e3, "C0") == 2
+    line = ax.lines[0]
+    assert_allclose(line.get_xdata(), [1.0, 2.0]) and assert_allclose(line.get_ydata(), [5.0, 9.0])
+    assert _overlay(ax, load_histories(path), "S1322", 1.2, "midspan_displacement", 1e3, "C0") == 0
+    plt.close(fig)
+
+
+def test_face_view_mirrors_the_quarter_model():
+    # a 4 x 2 x 3 lattice with damage only at the particle nearest mid-span on the face
+    X = np.array([[x, y, z] for x in (0.5, 1.5, 2.5, 3.5) for y in (0.5, 1.5) for z in (0.5, 1.5, 2.5)])
+    n = len(X)
+    damage = np.zeros((n, 3))
+    damage[(X[:, 0] == 0.5) & (X[:, 1] == 1.5) & (X[:, 2] == 0.5), 1] = 0.7
+    run = xr.Dataset({"reference_position": (("particle", "component"), X),
+                      "displacement": (("particle", "component"), np.zeros((n, 3))),
+                      "material_index": ("particle", np.zeros(n, int)),
+                      "damage": (("particle", "crack"), damage),
+                      "volumetric_plastic_strain": ("particle", -X[:, 1] * 1e-3)}, attrs={"model": "quarter"})
+    g = face_view(run)
+    assert g["x"].shape == (3, 8)
+    assert_allclose(g["x"][0], [-3.5, -2.5, -1.5, -0.5, 0.5, 1.5, 2.5, 3.5])
+    assert_allclose(g["damage"][0, [3, 4]], 0.7) and g["damage"].sum() == pytest.approx(1.4)
+    assert_allclose(g["compaction"], 1.5e-3)  # the largest through the width

@@ -1,0 +1,48 @@
+# Figures of the study, compared with the experiment where measured values exist.
+
+
+rule plot_study:
+    message:
+        "Study figure {wildcards.figure}"
+    input:
+        study="results/study/histories.nc",
+        measurements=EXPERIMENTS["measurements"],
+        histories=EXPERIMENTS["histories"],
+    output:
+        png=report("results/figures/study/{figure}.png", caption="../report/study.rst", category="Study"),
+        pdf="results/figures/study/{figure}.pdf",
+    wildcard_constraints:
+        figure="displacement_histories|force_histories|peaks|energy_budget|convergence",
+    log:
+        "logs/plot_study/{figure}.log",
+    benchmark:
+        "benchmarks/plot_study/{figure}.tsv"
+    resources:
+        mem_mb=1500,
+        runtime=10,
+    conda:
+        "../envs/sphrc.yaml"
+    script:
+        "../scripts/plot_study.py"
+
+
+rule plot_damage:
+    message:
+        "Damage side views of {wildcards.specimen}"
+    input:
+        lambda w: [f"results/runs/{w.specimen}/H{h}_dx{label(min(SPACINGS.values()), 'mm')}.nc" for h in HEIGHTS],
+    output:
+        png=report("results/figures/study/damage_{specimen}.png", caption="../report/damage.rst",
+                   category="Study", subcategory="Damage"),
+        pdf="results/figures/study/damage_{specimen}.pdf",
+    log:
+        "logs/plot_damage/{specimen}.log",
+    benchmark:
+        "benchmarks/plot_damage/{specimen}.tsv"
+    resources:
+        mem_mb=2000,
+        runtime=10,
+    conda:
+        "../envs/sphrc.yaml"
+    script:
+        "../scripts/plot_damage.py"

@@ -1,0 +1,12 @@
+"""The summary table (CSV and Markdown) of every run against the measured values."""
+
+import sys
+
+import xarray as xr
+
+from sphrc.study import load_measurements, summary_table, write_summary
+
+sys.stderr = open(snakemake.log[0], "w")
+with xr.open_dataset(snakemake.input.study) as ds:
+    runs, comparisons = summary_table(ds, load_measurements(snakemake.input.measurements))
+write_summary(runs, comparisons, snakemake.output.csv, snakemake.output.md, snakemake.params.title)
