@@ -7,7 +7,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-stamp
 JOBS ?= 2
 
-.PHONY: study test bench lint clean clean-cache
+.PHONY: study report test bench lint clean clean-cache
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -17,6 +17,9 @@ $(STAMP): pyproject.toml
 
 study: $(STAMP)
 	$(BIN)/snakemake --profile workflow/profiles/default
+
+report: $(STAMP)
+	$(BIN)/snakemake --profile workflow/profiles/default --report results/report/report.html
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -n $(JOBS) tests
@@ -32,4 +35,5 @@ clean-cache:
 	find src -name "*.nbi" -delete -o -name "*.nbc" -delete
 
 clean:
-	rm -rf results/runs results/cases results/figures logs benchmarks/prepare_case benchmarks/simulate benchmarks/plot_case .snakemake
+	rm -rf results/specimens results/cases results/runs results/postprocessed results/study results/figures \
+		results/report results/verification logs benchmarks/*/ .snakemake

@@ -62,3 +62,26 @@ def test_missing_material_and_bad_geometry_are_rejected():
     bad = dict(spec, span=2.0)
     with pytest.raises(ConfigError, match="'span' = 2.0"):
         load_specimen(bad)
+
+
+def test_generated_particles_round_trip_and_refuse_another_spacing(tmp_path):
+    # the workflow's chain: particles written by `sphrc specimen` are what the run uses; read
+    # back they equal the generator's arrays exactly, and a case with another spacing or
+    # model extent is refused, naming the key
+    from sphrc.specimen import load_specimen_model, specimen_dataset
+
+    path = ROOT / "config" / "specimens" / "S1322.yaml"
+    m = build_specimen(path, MATERIALS, 0.025, "quarter", 1.2)
+    specimen_dataset(m).to_netcdf(tmp_path / "p.nc")
+    back = load_specimen_model(tmp_path / "p.nc", path, MATERIALS, 0.025, "quarter", 1.2)
+    for name in ("X", "vol", "material", "kind", "bar"):
+        np.testing.assert_array_equal(getattr(back, name), getattr(m, name), err_msg=name)
+    assert back.bars == m.bars and back.material_names == m.material_names
+    np.testing.assert_array_equal(back.planes, m.planes)
+    with pytest.raises(ConfigError, match=r"'particles'.*spacing = 0.025 \(this case: 0.02\)"):
+        load_specimen_model(tmp_path / "p.nc", path, MATERIALS, 0.02, "quarter", 1.2)
+    with pytest.raises(ConfigError, match=r"model = 'quarter' \(this case: 'half'\)"):
+        load_specimen_model(tmp_path / "p.nc", path, MATERIALS, 0.025, "half", 1.2)
+    with pytest.raises(ConfigError, match="specimen"):
+        load_specimen_model(tmp_path / "p.nc", ROOT / "config" / "specimens" / "S1616.yaml", MATERIALS,
+                            0.025, "quarter", 1.2)

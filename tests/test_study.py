@@ -49,6 +49,9 @@ def test_measurements_of_analytic_signals():
     assert_allclose(float(ds.impact_impulse), 2 * F0 * TAU / np.pi, rtol=1e-5)
     assert_allclose(float(ds.peak_impact_force), F0, rtol=1e-6)
     assert ds.sizes["time"] == 401 and all("units" in ds[v].attrs for v in ds.data_vars)
+    assert float(ds.peak_reached) == 1.0
+    rising = postprocess_run(synthetic_run().isel(time=slice(0, 501)), end=0.04, interval=1e-4, residual_window=0.01)
+    assert float(rising.peak_reached) == 0.0  # cut at 5 ms, before the 8 ms peak
 
 
 def test_an_early_stop_gives_nan_after_it_and_no_residual():

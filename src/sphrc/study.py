@@ -111,6 +111,9 @@ def postprocess_run(ds, end, interval, residual_window):
         steps=scalar(ds.attrs.get("steps", np.nan), "1", "time steps taken"),
         wall_time=scalar(ds.attrs.get("wall_time_s", np.nan), "s", "wall-clock time of the time loop"),
         complete=scalar(complete, "1", "1 if the run reached its end time, 0 if it stopped early"),
+        peak_reached=scalar(int(np.argmax(w.values)) < len(t_run) - 1, "1",
+                            "1 if the deflection peaked before the last sample (0: still rising; the "
+                            "peak is a lower bound)"),
     )
     coords = {"time": ("time", t, {"units": "s", "long_name": "simulated time", "standard_name": "time"})}
     keep = ("specimen", "model", "drop_height_m", "spacing_m", "status", "sphrc_version", "git_revision",
@@ -227,7 +230,7 @@ def summary_table(study, measurements):
             for dx in study.spacing.values:
                 run = study.sel(specimen=sp, drop_height=h, spacing=dx)
                 key = {"specimen": str(sp), "drop_height_m": float(h), "spacing_mm": float(dx) * 1e3}
-                row = {**key, "complete": bool(run.complete)}
+                row = {**key, "complete": bool(run.complete), "peak_reached": bool(run.peak_reached)}
                 for var, col, scale in SUMMARY:
                     row[col] = float(run[var]) * scale
                 missing = []
