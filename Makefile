@@ -22,7 +22,7 @@ report: $(STAMP)
 	$(BIN)/snakemake --profile workflow/profiles/default --report results/report/report.html
 
 test: $(STAMP)
-	$(BIN)/python -m pytest -n $(JOBS) tests
+	$(BIN)/python -m pytest -n $(JOBS) --dist loadgroup tests
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_block.py

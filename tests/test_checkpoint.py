@@ -72,12 +72,14 @@ def reference(tmp_path_factory):
     return case, tmp / "ref.nc", steps
 
 
+@pytest.mark.xdist_group("checkpoint_reference")
 def test_two_identical_runs_give_identical_variables(reference, tmp_path):
     case, ref, _ = reference
     assert run(case, "-o", tmp_path / "again.nc").returncode == 0
     assert_same_variables(ref, tmp_path / "again.nc")
 
 
+@pytest.mark.xdist_group("checkpoint_reference")
 def test_sigkill_at_half_then_restart_gives_identical_histories(reference, tmp_path):
     case, ref, steps = reference
     out = tmp_path / "run.nc"
@@ -97,6 +99,7 @@ def test_sigkill_at_half_then_restart_gives_identical_histories(reference, tmp_p
     assert not Path(f"{out}.checkpoint").exists()  # removed once the output is written
 
 
+@pytest.mark.xdist_group("checkpoint_reference")
 def test_sigterm_checkpoints_and_an_edited_config_is_refused(reference, tmp_path):
     case, ref, _ = reference
     out = tmp_path / "run.nc"

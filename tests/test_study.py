@@ -151,3 +151,21 @@ def test_face_view_mirrors_the_quarter_model():
     assert_allclose(g["x"][0], [-3.5, -2.5, -1.5, -0.5, 0.5, 1.5, 2.5, 3.5])
     assert_allclose(g["damage"][0, [3, 4]], 0.7) and g["damage"].sum() == pytest.approx(1.4)
     assert_allclose(g["compaction"], 1.5e-3)  # the largest through the width
+
+
+def test_runtime_estimate_matches_the_built_model():
+    # the resource request of a simulation job comes from estimate_cost (box / dx^3 particles,
+    # end / (CFL h / c_max) steps); against the built model and its first time step it must be
+    # within 25 % (the steel lines add particles, the contact limit can shorten dt)
+    from sphrc.config import load_yaml
+    from sphrc.impact import ImpactSimulation, load_impact_case
+    from sphrc.study import estimate_cost, run_case
+
+    study_cfg = {"model": "quarter", "snapshots": [], "solver": {}, "end_time": 0.01, "output_interval": 1e-4}
+    case = load_impact_case(run_case(study_cfg, ROOT / "config" / "specimens" / "S1616.yaml", 1.2, 0.025,
+                                     ROOT / "config" / "materials.yaml", name="estimate"))
+    n, steps = estimate_cost(case, load_yaml(ROOT / "config" / "materials.yaml")["materials"])
+    sim = ImpactSimulation(case)
+    sim.step()
+    assert n == pytest.approx(sim.particles.n, rel=0.25)
+    assert steps == pytest.approx(0.01 / sim.dt, rel=0.25)

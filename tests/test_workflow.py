@@ -3,8 +3,10 @@ study (the CI profile) with its outputs, an idempotent second invocation and an 
 that re-runs only the new jobs."""
 
 import shutil
+import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import matplotlib.image
@@ -92,6 +94,7 @@ def ci_study(tmp_path_factory):
     return path
 
 
+@pytest.mark.xdist_group("ci_study")
 def test_ci_study_aggregated_netcdf(ci_study):
     ci = yaml.safe_load((ci_study / "config" / "ci.yaml").read_text())["study"]
     with xr.open_dataset(ci_study / "results" / "study" / "histories.nc") as ds:
@@ -111,6 +114,7 @@ def test_ci_study_aggregated_netcdf(ci_study):
         assert ds.midspan_displacement.encoding.get("zlib") or ds.midspan_displacement.encoding.get("compression")
 
 
+@pytest.mark.xdist_group("ci_study")
 def test_ci_study_figures_and_summary(ci_study):
     figures = ci_study / "results" / "figures" / "study"
     names = ["displacement_histories", "force_histories", "peaks", "energy_budget", "damage_S1616", "damage_S1322"]
@@ -126,11 +130,13 @@ def test_ci_study_figures_and_summary(ci_study):
     assert "## Comparisons without a measured value" in text and "peak_midspan_displacement" in text
 
 
+@pytest.mark.xdist_group("ci_study")
 def test_ci_study_second_invocation_does_nothing(ci_study):
     out = snakemake("-n", "--profile", "workflow/profiles/ci", cwd=ci_study)
     assert out.returncode == 0 and "Nothing to be done" in out.stdout + out.stderr
 
 
+@pytest.mark.xdist_group("ci_study")
 def test_adding_a_drop_height_reruns_only_the_new_jobs(ci_study):
     ci = yaml.safe_load((ci_study / "config" / "ci.yaml").read_text())
     ci["study"]["drop_heights"] = sorted(ci["study"]["drop_heights"] + [0.6])
@@ -142,3 +148,26 @@ def test_adding_a_drop_height_reruns_only_the_new_jobs(ci_study):
     assert job_counts(out.stdout + out.stderr) == {
         "prepare_impact": 2, "simulate_impact": 2, "postprocess_run": 2, "aggregate_study": 1,
         "plot_study": 4, "plot_damage": 2, "summarise_study": 1, "all": 1}
+
+
+@pytest.mark.xdist_group("ci_study")
+def test_a_resubmitted_simulation_job_resumes_from_its_checkpoint(ci_study):
+    # what a cluster does at a time limit: the job's `sphrc run` gets SIGTERM, writes a
+    # checkpoint and exits; Snakemake then re-runs the job, which resumes instead of restarting
+    run_nc = ci_study / "results" / "runs" / "S1616" / "H1.2m_dx25mm.nc"
+    run_nc.unlink()
+    cmd = [sys.executable, "-m", "sphrc.cli", "--threads", "2", "run", "results/cases/S1616/H1.2m_dx25mm.yaml",
+           "-o", str(run_nc), "--quiet", "--checkpoint-steps", "300"]
+    proc = subprocess.Popen(cmd, cwd=ci_study, stderr=subprocess.PIPE, text=True)
+    checkpoints = Path(f"{run_nc}.checkpoint")
+    while not list(checkpoints.glob("checkpoint-*.npz")):
+        assert proc.poll() is None, proc.stderr.read()
+        time.sleep(0.01)
+    proc.send_signal(signal.SIGTERM)
+    proc.communicate(timeout=120)
+    assert proc.returncode == 128 + signal.SIGTERM and not run_nc.exists()
+    out = snakemake("--profile", "workflow/profiles/ci", cwd=ci_study, timeout=1200)
+    assert out.returncode == 0, out.stdout[-3000:]
+    log = (ci_study / "logs" / "simulate_impact" / "S1616_H1.2m_dx25mm.log").read_text()
+    assert f"resuming from {run_nc}.checkpoint/checkpoint-" in log
+    assert run_nc.exists() and not checkpoints.exists()

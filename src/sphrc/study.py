@@ -233,6 +233,8 @@ def summary_table(study, measurements):
                 row = {**key, "complete": bool(run.complete), "peak_reached": bool(run.peak_reached)}
                 for var, col, scale in SUMMARY:
                     row[col] = float(run[var]) * scale
+                row.update(particles=int(run.particles), steps=int(run.steps), wall_time_s=float(run.wall_time),
+                           particle_steps_per_s=float(run.particles * run.steps / run.wall_time))
                 missing = []
                 for var, unit, scale in COMPARED:
                     value, source = measured(measurements, str(sp), float(h), var)

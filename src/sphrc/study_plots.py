@@ -103,6 +103,10 @@ def plot_peaks(ds, measurements, png, pdf):
                        label=f"peak, SPH dx = {dx * 1e3:g} mm")
                 a.plot(H, run.residual_midspan_displacement * 1e3, "s--", color="C1", alpha=alpha,
                        label=f"residual, SPH dx = {dx * 1e3:g} mm")
+                rising = run.peak_reached.values == 0
+                if rising.any():
+                    a.plot(H[rising], run.peak_midspan_displacement.values[rising] * 1e3, "o", color="w",
+                           mec="C0", ms=4, label="still rising at the end (lower bound)" if k == 0 else None)
             rp = ds.rigid_plastic_deflection.sel(specimen=sp).isel(spacing=0)
             a.plot(H, rp * 1e3, ":", color="k", label="rigid-plastic estimate m g H / P")
             missing = []
