@@ -15,10 +15,12 @@ import os
 import sys
 import time as wallclock
 
+import numba
 import numpy as np
 from tqdm import tqdm
 
 from . import tlsph
+from .checkpoint import PARTICLE_FIELDS, RunInterrupted, history_arrays, restore_history
 from .config import load_case
 from .contact import RigidPlane, RigidSphere
 from .history import History
@@ -269,10 +271,6 @@ class Simulation:
     # --- checkpoint / restart ------------------------------------------------------------
     def checkpoint_state(self):
         """Everything that evolves, as named arrays (see checkpoint.Checkpointer)."""
-        import numba
-
-        from .checkpoint import PARTICLE_FIELDS, history_arrays
-
         if self._initial_energy is None:
             self.start()
         p = self.particles
@@ -289,8 +287,6 @@ class Simulation:
 
     def restore_state(self, data):
         """Put the state of ``checkpoint_state`` back."""
-        from .checkpoint import PARTICLE_FIELDS, restore_history
-
         p = self.particles
         for k in PARTICLE_FIELDS:
             getattr(p, k)[...] = data[f"particles_{k}"]
@@ -315,14 +311,13 @@ class Simulation:
         interval = self.case["time"]["output_interval"]
         # on a terminal the bar redraws every 0.5 s; a log file gets a line every 15 s instead
         tty = sys.stderr.isatty()
-        bar = tqdm(total=round(t_end * 1e3, 9), unit="ms", disable=not progress, leave=True, mininterval=0,
-                   file=sys.stderr if tty else open(os.devnull, "w"),
+        shown = self.time * 1e3  # a restarted run starts part-way
+        bar = tqdm(total=round(t_end * 1e3, 9), initial=shown, unit="ms", disable=not progress, leave=True,
+                   mininterval=0, file=sys.stderr if tty or not progress else open(os.devnull, "w"),
                    bar_format="{l_bar}{bar}| {n:.4f}/{total:.4f} ms simulated [{elapsed}<{remaining}{postfix}]")
         t0 = wallclock.perf_counter()
         last_shown = t0
         every = 0.5 if tty else 15.0
-        shown = self.time * 1e3
-        bar.update(shown)
         steps0 = self.step_count
         try:
             while True:
@@ -335,8 +330,6 @@ class Simulation:
                     self.wall_time = self.wall_time_before + wallclock.perf_counter() - t0
                     path = checkpointer.save(self)
                     if checkpointer.requested:
-                        from .checkpoint import RunInterrupted
-
                         raise RunInterrupted(f"stopped on request at step {self.step_count}, t = "
                                              f"{self.time:.6e} s; checkpoint {path}")
                 self.step()
