@@ -35,5 +35,5 @@ clean-cache:
 	find src -name "*.nbi" -delete -o -name "*.nbc" -delete
 
 clean:
-	rm -rf results/specimens results/cases results/runs results/postprocessed results/study results/figures \
-		results/report results/verification logs benchmarks/*/ .snakemake
+	find results -mindepth 1 -maxdepth 1 ! -name .gitkeep -exec rm -rf {} +
+	rm -rf .snakemake

@@ -19,8 +19,8 @@ include: "workflow/rules/materials.smk"
 rule all:
     input:
         study_figures(),
-        "results/report/summary.csv",
-        "results/report/summary.md",
-        expand("results/figures/verification/{case}.png", case=list(VERIFICATION["cases"])),
-        "results/figures/materials.png",
+        f"{RESULTS}/report/summary.csv",
+        f"{RESULTS}/report/summary.md",
+        expand(f"{RESULTS}/figures/verification/{{case}}.png", case=list(VERIFICATION["cases"])),
+        f"{RESULTS}/figures/materials.png",
     default_target: True

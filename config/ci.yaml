@@ -9,3 +9,4 @@ study:
   output_interval: 2.0e-4
   residual_window: 0.002
   snapshots: []
+results_dir: results/ci

@@ -12,6 +12,7 @@ study:
   residual_window: 0.01
   snapshots: []
   solver: {}
+results_dir: results
 specimen_dir: config/specimens
 materials_file: config/materials.yaml
 experiments:

@@ -10,3 +10,4 @@ study:
   output_interval: 1.0e-4
   residual_window: 0.015
   snapshots: [0.005, 0.01, 0.02]
+results_dir: results/paper

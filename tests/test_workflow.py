@@ -16,6 +16,7 @@ import xarray as xr
 import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
+CI_RESULTS = yaml.safe_load((ROOT / "config" / "ci.yaml").read_text())["results_dir"]
 SNAKEMAKE = shutil.which("snakemake", path=str(Path(sys.executable).parent)) or "snakemake"
 
 
@@ -97,7 +98,7 @@ def ci_study(tmp_path_factory):
 @pytest.mark.xdist_group("ci_study")
 def test_ci_study_aggregated_netcdf(ci_study):
     ci = yaml.safe_load((ci_study / "config" / "ci.yaml").read_text())["study"]
-    with xr.open_dataset(ci_study / "results" / "study" / "histories.nc") as ds:
+    with xr.open_dataset(ci_study / CI_RESULTS / "study" / "histories.nc") as ds:
         assert dict(ds.sizes) == {"specimen": 2, "drop_height": 2, "spacing": 1,
                                   "time": round(ci["end_time"] / ci["output_interval"]) + 1}
         assert list(ds.specimen.values) == ci["specimens"]
@@ -116,17 +117,17 @@ def test_ci_study_aggregated_netcdf(ci_study):
 
 @pytest.mark.xdist_group("ci_study")
 def test_ci_study_figures_and_summary(ci_study):
-    figures = ci_study / "results" / "figures" / "study"
+    figures = ci_study / CI_RESULTS / "figures" / "study"
     names = ["displacement_histories", "force_histories", "peaks", "energy_budget", "damage_S1616", "damage_S1322"]
     for name in names:
         image = matplotlib.image.imread(figures / f"{name}.png")
         assert image.shape[0] > 200 and image.shape[1] > 200 and image.std() > 0.01, name
         assert (figures / f"{name}.pdf").read_bytes()[:4] == b"%PDF"
     assert not (figures / "convergence.png").exists()  # one spacing: no convergence figure
-    summary = pd.read_csv(ci_study / "results" / "report" / "summary.csv")
+    summary = pd.read_csv(ci_study / CI_RESULTS / "report" / "summary.csv")
     assert len(summary) == 4 and {"peak_displacement_mm", "residual_displacement_mm", "time_to_peak_ms",
                                   "impact_impulse_Ns", "measured_peak_midspan_displacement_mm"} <= set(summary.columns)
-    text = (ci_study / "results" / "report" / "summary.md").read_text()
+    text = (ci_study / CI_RESULTS / "report" / "summary.md").read_text()
     assert "## Comparisons without a measured value" in text and "peak_midspan_displacement" in text
 
 
@@ -154,9 +155,9 @@ def test_adding_a_drop_height_reruns_only_the_new_jobs(ci_study):
 def test_a_resubmitted_simulation_job_resumes_from_its_checkpoint(ci_study):
     # what a cluster does at a time limit: the job's `sphrc run` gets SIGTERM, writes a
     # checkpoint and exits; Snakemake then re-runs the job, which resumes instead of restarting
-    run_nc = ci_study / "results" / "runs" / "S1616" / "H1.2m_dx25mm.nc"
+    run_nc = ci_study / CI_RESULTS / "runs" / "S1616" / "H1.2m_dx25mm.nc"
     run_nc.unlink()
-    cmd = [sys.executable, "-m", "sphrc.cli", "--threads", "2", "run", "results/cases/S1616/H1.2m_dx25mm.yaml",
+    cmd = [sys.executable, "-m", "sphrc.cli", "--threads", "2", "run", f"{CI_RESULTS}/cases/S1616/H1.2m_dx25mm.yaml",
            "-o", str(run_nc), "--quiet", "--checkpoint-steps", "300"]
     proc = subprocess.Popen(cmd, cwd=ci_study, stderr=subprocess.PIPE, text=True)
     checkpoints = Path(f"{run_nc}.checkpoint")
@@ -166,8 +167,11 @@ def test_a_resubmitted_simulation_job_resumes_from_its_checkpoint(ci_study):
     proc.send_signal(signal.SIGTERM)
     proc.communicate(timeout=120)
     assert proc.returncode == 128 + signal.SIGTERM and not run_nc.exists()
-    out = snakemake("--profile", "workflow/profiles/ci", cwd=ci_study, timeout=1200)
+    # the re-submission: the run file as the target (its downstream files are still there)
+    out = snakemake("--profile", "workflow/profiles/ci", f"{CI_RESULTS}/runs/S1616/H1.2m_dx25mm.nc", cwd=ci_study,
+                    timeout=1200)
     assert out.returncode == 0, out.stdout[-3000:]
-    log = (ci_study / "logs" / "simulate_impact" / "S1616_H1.2m_dx25mm.log").read_text()
-    assert f"resuming from {run_nc}.checkpoint/checkpoint-" in log
+    assert job_counts(out.stdout + out.stderr) == {"simulate_impact": 1}
+    log = (ci_study / CI_RESULTS / "logs" / "simulate_impact" / "S1616_H1.2m_dx25mm.log").read_text()
+    assert f"resuming from {CI_RESULTS}/runs/S1616/H1.2m_dx25mm.nc.checkpoint/checkpoint-" in log
     assert run_nc.exists() and not checkpoints.exists()

@@ -8,6 +8,7 @@ from sphrc.study import estimate_cost, label, load_histories, load_measurements,
 
 validate(config, load_yaml(workflow.source_path("../schemas/config.schema.yaml")))
 STUDY = config["study"]
+RESULTS = config["results_dir"]
 SPECIMENS = {name: f"{config['specimen_dir']}/{name}.yaml" for name in STUDY["specimens"]}
 HEIGHTS = {label(h, "m"): h for h in STUDY["drop_heights"]}
 SPACINGS = {label(dx, "mm"): dx for dx in STUDY["spacings"]}
@@ -65,7 +66,7 @@ def run_mem_mb(wildcards):
 
 
 def verification_runs(wildcards):
-    return expand("results/verification/runs/{case}/dx{dx}.nc", case=wildcards.case, dx=list(VERIFICATION_SPACING))
+    return expand(f"{RESULTS}/verification/runs/{{case}}/dx{{dx}}.nc", case=wildcards.case, dx=list(VERIFICATION_SPACING))
 
 
 def study_figures():
@@ -73,7 +74,7 @@ def study_figures():
     names += [f"damage_{s}" for s in SPECIMENS]
     if len(SPACINGS) > 1:
         names.append("convergence")
-    return expand("results/figures/study/{name}.{ext}", name=names, ext=["png", "pdf"])
+    return expand(f"{RESULTS}/figures/study/{{name}}.{{ext}}", name=names, ext=["png", "pdf"])
 
 
 wildcard_constraints:

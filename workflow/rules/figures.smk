@@ -5,18 +5,18 @@ rule plot_study:
     message:
         "Study figure {wildcards.figure}"
     input:
-        study="results/study/histories.nc",
+        study=f"{RESULTS}/study/histories.nc",
         measurements=EXPERIMENTS["measurements"],
         histories=EXPERIMENTS["histories"],
     output:
-        png=report("results/figures/study/{figure}.png", caption="../report/study.rst", category="Study"),
-        pdf="results/figures/study/{figure}.pdf",
+        png=report(f"{RESULTS}/figures/study/{{figure}}.png", caption="../report/study.rst", category="Study"),
+        pdf=f"{RESULTS}/figures/study/{{figure}}.pdf",
     wildcard_constraints:
         figure="displacement_histories|force_histories|peaks|energy_budget|convergence",
     log:
-        "logs/plot_study/{figure}.log",
+        f"{RESULTS}/logs/plot_study/{{figure}}.log",
     benchmark:
-        "benchmarks/plot_study/{figure}.tsv"
+        f"{RESULTS}/benchmarks/plot_study/{{figure}}.tsv"
     resources:
         mem_mb=1500,
         runtime=10,
@@ -30,15 +30,15 @@ rule plot_damage:
     message:
         "Damage side views of {wildcards.specimen}"
     input:
-        lambda w: [f"results/runs/{w.specimen}/H{h}_dx{label(min(SPACINGS.values()), 'mm')}.nc" for h in HEIGHTS],
+        lambda w: [f"{RESULTS}/runs/{w.specimen}/H{h}_dx{label(min(SPACINGS.values()), 'mm')}.nc" for h in HEIGHTS],
     output:
-        png=report("results/figures/study/damage_{specimen}.png", caption="../report/damage.rst",
+        png=report(f"{RESULTS}/figures/study/damage_{{specimen}}.png", caption="../report/damage.rst",
                    category="Study", subcategory="Damage"),
-        pdf="results/figures/study/damage_{specimen}.pdf",
+        pdf=f"{RESULTS}/figures/study/damage_{{specimen}}.pdf",
     log:
-        "logs/plot_damage/{specimen}.log",
+        f"{RESULTS}/logs/plot_damage/{{specimen}}.log",
     benchmark:
-        "benchmarks/plot_damage/{specimen}.tsv"
+        f"{RESULTS}/benchmarks/plot_damage/{{specimen}}.tsv"
     resources:
         mem_mb=2000,
         runtime=10,

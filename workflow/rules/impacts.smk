@@ -8,17 +8,17 @@ rule generate_specimen:
         specimen=lambda w: SPECIMENS[w.specimen],
         materials=config["materials_file"],
     output:
-        particles="results/specimens/{specimen}/dx{dx}.nc",
-        png=report("results/figures/specimens/{specimen}_dx{dx}.png", caption="../report/specimen.rst",
+        particles=f"{RESULTS}/specimens/{{specimen}}/dx{{dx}}.nc",
+        png=report(f"{RESULTS}/figures/specimens/{{specimen}}_dx{{dx}}.png", caption="../report/specimen.rst",
                    category="Specimens", subcategory="{specimen}"),
     params:
         spacing=lambda w: SPACINGS[w.dx],
         model=STUDY["model"],
         h_ratio=STUDY["solver"].get("smoothing_length_ratio", 1.2),
     log:
-        "logs/generate_specimen/{specimen}_dx{dx}.log",
+        f"{RESULTS}/logs/generate_specimen/{{specimen}}_dx{{dx}}.log",
     benchmark:
-        "benchmarks/generate_specimen/{specimen}_dx{dx}.tsv"
+        f"{RESULTS}/benchmarks/generate_specimen/{{specimen}}_dx{{dx}}.tsv"
     resources:
         mem_mb=1000,
         runtime=10,
@@ -34,15 +34,15 @@ rule prepare_impact:
     input:
         specimen=lambda w: SPECIMENS[w.specimen],
         materials=config["materials_file"],
-        particles="results/specimens/{specimen}/dx{dx}.nc",
+        particles=f"{RESULTS}/specimens/{{specimen}}/dx{{dx}}.nc",
     output:
-        "results/cases/{specimen}/H{height}_dx{dx}.yaml",
+        f"{RESULTS}/cases/{{specimen}}/H{{height}}_dx{{dx}}.yaml",
     params:
         case=lambda w, input: impact_case(w.specimen, w.height, w.dx, input.particles),
     log:
-        "logs/prepare_impact/{specimen}_H{height}_dx{dx}.log",
+        f"{RESULTS}/logs/prepare_impact/{{specimen}}_H{{height}}_dx{{dx}}.log",
     benchmark:
-        "benchmarks/prepare_impact/{specimen}_H{height}_dx{dx}.tsv"
+        f"{RESULTS}/benchmarks/prepare_impact/{{specimen}}_H{{height}}_dx{{dx}}.tsv"
     resources:
         mem_mb=500,
         runtime=5,
@@ -56,16 +56,16 @@ rule simulate_impact:
     message:
         "SPH run {wildcards.specimen} H = {wildcards.height}, dx = {wildcards.dx}"
     input:
-        case="results/cases/{specimen}/H{height}_dx{dx}.yaml",
-        particles="results/specimens/{specimen}/dx{dx}.nc",
+        case=f"{RESULTS}/cases/{{specimen}}/H{{height}}_dx{{dx}}.yaml",
+        particles=f"{RESULTS}/specimens/{{specimen}}/dx{{dx}}.nc",
     output:
-        "results/runs/{specimen}/H{height}_dx{dx}.nc",
+        f"{RESULTS}/runs/{{specimen}}/H{{height}}_dx{{dx}}.nc",
     params:
         checkpoint_minutes=config["checkpoint_minutes"],
     log:
-        "logs/simulate_impact/{specimen}_H{height}_dx{dx}.log",
+        f"{RESULTS}/logs/simulate_impact/{{specimen}}_H{{height}}_dx{{dx}}.log",
     benchmark:
-        "benchmarks/simulate_impact/{specimen}_H{height}_dx{dx}.tsv"
+        f"{RESULTS}/benchmarks/simulate_impact/{{specimen}}_H{{height}}_dx{{dx}}.tsv"
     threads: config["threads"]
     resources:
         mem_mb=run_mem_mb,

@@ -7,12 +7,12 @@ rule plot_materials:
     input:
         config["materials_file"],
     output:
-        png=report("results/figures/materials.png", caption="../report/materials.rst", category="Materials"),
-        pdf="results/figures/materials.pdf",
+        png=report(f"{RESULTS}/figures/materials.png", caption="../report/materials.rst", category="Materials"),
+        pdf=f"{RESULTS}/figures/materials.pdf",
     log:
-        "logs/plot_materials.log",
+        f"{RESULTS}/logs/plot_materials.log",
     benchmark:
-        "benchmarks/plot_materials/plot_materials.tsv"
+        f"{RESULTS}/benchmarks/plot_materials/plot_materials.tsv"
     resources:
         mem_mb=1000,
         runtime=10,

@@ -5,17 +5,17 @@ rule postprocess_run:
     message:
         "Measurements of run {wildcards.specimen} H = {wildcards.height}, dx = {wildcards.dx}"
     input:
-        "results/runs/{specimen}/H{height}_dx{dx}.nc",
+        f"{RESULTS}/runs/{{specimen}}/H{{height}}_dx{{dx}}.nc",
     output:
-        "results/postprocessed/{specimen}/H{height}_dx{dx}.nc",
+        f"{RESULTS}/postprocessed/{{specimen}}/H{{height}}_dx{{dx}}.nc",
     params:
         end=STUDY["end_time"],
         interval=STUDY["output_interval"],
         residual_window=STUDY["residual_window"],
     log:
-        "logs/postprocess_run/{specimen}_H{height}_dx{dx}.log",
+        f"{RESULTS}/logs/postprocess_run/{{specimen}}_H{{height}}_dx{{dx}}.log",
     benchmark:
-        "benchmarks/postprocess_run/{specimen}_H{height}_dx{dx}.tsv"
+        f"{RESULTS}/benchmarks/postprocess_run/{{specimen}}_H{{height}}_dx{{dx}}.tsv"
     resources:
         mem_mb=1000,
         runtime=5,
@@ -29,15 +29,15 @@ rule aggregate_study:
     message:
         "Study histories of {} runs".format(len(RUNS))
     input:
-        run_files("results/postprocessed/{specimen}/H{height}_dx{dx}.nc"),
+        run_files(f"{RESULTS}/postprocessed/{{specimen}}/H{{height}}_dx{{dx}}.nc"),
     output:
-        "results/study/histories.nc",
+        f"{RESULTS}/study/histories.nc",
     params:
         study=STUDY,
     log:
-        "logs/aggregate_study.log",
+        f"{RESULTS}/logs/aggregate_study.log",
     benchmark:
-        "benchmarks/aggregate_study.tsv"
+        f"{RESULTS}/benchmarks/aggregate_study.tsv"
     resources:
         mem_mb=2000,
         runtime=10,

@@ -5,17 +5,17 @@ rule summarise_study:
     message:
         "Summary of the study against the experiment"
     input:
-        study="results/study/histories.nc",
+        study=f"{RESULTS}/study/histories.nc",
         measurements=EXPERIMENTS["measurements"],
     output:
-        csv=report("results/report/summary.csv", caption="../report/summary.rst", category="Summary"),
-        md="results/report/summary.md",
+        csv=report(f"{RESULTS}/report/summary.csv", caption="../report/summary.rst", category="Summary"),
+        md=f"{RESULTS}/report/summary.md",
     params:
         title=STUDY["name"],
     log:
-        "logs/summarise_study.log",
+        f"{RESULTS}/logs/summarise_study.log",
     benchmark:
-        "benchmarks/summarise_study.tsv"
+        f"{RESULTS}/benchmarks/summarise_study.tsv"
     resources:
         mem_mb=1000,
         runtime=5,

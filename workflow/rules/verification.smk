@@ -8,13 +8,13 @@ rule prepare_case:
     input:
         case=lambda w: VERIFICATION["cases"][w.case],
     output:
-        "results/verification/cases/{case}/dx{dx}.yaml",
+        f"{RESULTS}/verification/cases/{{case}}/dx{{dx}}.yaml",
     params:
         spacing=lambda w: VERIFICATION_SPACING[w.dx],
     log:
-        "logs/prepare_case/{case}_dx{dx}.log",
+        f"{RESULTS}/logs/prepare_case/{{case}}_dx{{dx}}.log",
     benchmark:
-        "benchmarks/prepare_case/{case}_dx{dx}.tsv"
+        f"{RESULTS}/benchmarks/prepare_case/{{case}}_dx{{dx}}.tsv"
     resources:
         mem_mb=500,
         runtime=5,
@@ -28,13 +28,13 @@ rule simulate_case:
     message:
         "SPH run of verification case {wildcards.case} at dx = {wildcards.dx}"
     input:
-        "results/verification/cases/{case}/dx{dx}.yaml",
+        f"{RESULTS}/verification/cases/{{case}}/dx{{dx}}.yaml",
     output:
-        "results/verification/runs/{case}/dx{dx}.nc",
+        f"{RESULTS}/verification/runs/{{case}}/dx{{dx}}.nc",
     log:
-        "logs/simulate_case/{case}_dx{dx}.log",
+        f"{RESULTS}/logs/simulate_case/{{case}}_dx{{dx}}.log",
     benchmark:
-        "benchmarks/simulate_case/{case}_dx{dx}.tsv"
+        f"{RESULTS}/benchmarks/simulate_case/{{case}}_dx{{dx}}.tsv"
     threads: config["threads"]
     resources:
         mem_mb=2000,
@@ -52,12 +52,12 @@ rule plot_case:
         case=lambda w: VERIFICATION["cases"][w.case],
         runs=verification_runs,
     output:
-        png=report("results/figures/verification/{case}.png", caption="../report/case.rst", category="Verification"),
-        pdf="results/figures/verification/{case}.pdf",
+        png=report(f"{RESULTS}/figures/verification/{{case}}.png", caption="../report/case.rst", category="Verification"),
+        pdf=f"{RESULTS}/figures/verification/{{case}}.pdf",
     log:
-        "logs/plot_case/{case}.log",
+        f"{RESULTS}/logs/plot_case/{{case}}.log",
     benchmark:
-        "benchmarks/plot_case/{case}.tsv"
+        f"{RESULTS}/benchmarks/plot_case/{{case}}.tsv"
     resources:
         mem_mb=1000,
         runtime=10,

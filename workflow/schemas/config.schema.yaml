@@ -50,6 +50,7 @@ properties:
         type: object
         default: {}
         description: "Solver settings of every run (cfl, artificial_viscosity, contact_stiffness, ...; see src/sphrc/schemas/case.schema.yaml)."
+  results_dir: {type: string, default: results, description: "Directory of every output of the study: specimens, cases, runs, study netCDF, figures, report, logs and benchmarks. Give each study its own."}
   specimen_dir: {type: string, default: config/specimens, description: "Directory of the specimen files."}
   materials_file: {type: string, default: config/materials.yaml, description: "Materials file (materials + provenance) the specimens name."}
   experiments:
