@@ -42,6 +42,9 @@ def _run(args):
         restarted = meta["step"]
         print(f"sphrc: {name}: resuming from {ckpt.latest()} (step {meta['step']}, t = {meta['time']:.6e} s, "
               f"written with {meta['threads']} threads)", file=sys.stderr)
+        if meta["threads"] != numba.get_num_threads():
+            print(f"sphrc: {name}: now {numba.get_num_threads()} threads: the result may differ from an "
+                  "uninterrupted run in the last bits", file=sys.stderr)
     if not args.quiet:
         print(f"sphrc: {name}: {p.n} particles, {sim.nl.pairs / p.n:.1f} neighbours per "
               f"particle, {numba.get_num_threads()} threads", file=sys.stderr)
