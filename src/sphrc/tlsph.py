@@ -34,9 +34,11 @@ from .linalg3 import _inv, _matmul, _sym_eigvals
 from .materials import _update_stress
 from .neighbours import _reflect, _sign
 
-# IEEE-safe fast-math: reassociation and contraction, but NaN/Inf still propagate so that an
-# unstable run is detected.
-FASTMATH = {"reassoc", "contract", "arcp", "nsz"}
+# Fast-math without reassociation: contraction (FMA), reciprocal and signed-zero freedom only.
+# NaN/Inf still propagate, so an unstable run is detected. Reassociation let LLVM regroup sums
+# differently in a process that compiled the kernels and in one that loaded them from the cache:
+# results differed in the last bits (1e-10 relative). Without it they are identical, and no slower.
+FASTMATH = {"contract", "arcp", "nsz"}
 
 
 @njit(cache=True, inline="always")
