@@ -91,7 +91,7 @@ class Checkpointer:
         return bool(by_steps or by_time)
 
     def save(self, sim):
-        """Write the state of ``sim`` atomically; drop all but the latest ``keep`` files."""
+        """Write the state of ``sim`` atomically, keeping the latest ``keep`` files."""
         self.directory.mkdir(parents=True, exist_ok=True)
         arrays = sim.checkpoint_state()
         meta = {"config": self.config, **self.code, "step": sim.step_count, "time": sim.time,
@@ -104,12 +104,15 @@ class Checkpointer:
                 np.savez(fh, **arrays)
                 fh.flush()
                 os.fsync(fh.fileno())
+            # make room first, so a kill at any moment leaves at most ``keep`` files and at
+            # least ``keep - 1`` complete ones
+            files = self.files()
+            for old in files[:max(len(files) - self.keep + 1, 0)]:
+                old.unlink(missing_ok=True)
             os.replace(tmp, path)
         except BaseException:
             Path(tmp).unlink(missing_ok=True)
             raise
-        for old in self.files()[:-self.keep]:
-            old.unlink(missing_ok=True)
         self._last_time, self._last_step = wallclock.monotonic(), sim.step_count
         return path
 
