@@ -130,7 +130,8 @@ def test_overlay_draws_digitised_history(tmp_path):
     fig, ax = plt.subplots()
     assert _overlay(ax, load_histories(path), "S1616", 1.2, "midspan_displacement", 1e3, "C0") == 2
     line = ax.lines[0]
-    assert_allclose(line.get_xdata(), [1.0, 2.0]) and assert_allclose(line.get_ydata(), [5.0, 9.0])
+    assert_allclose(line.get_xdata(), [1.0, 2.0])
+    assert_allclose(line.get_ydata(), [5.0, 9.0])
     assert _overlay(ax, load_histories(path), "S1322", 1.2, "midspan_displacement", 1e3, "C0") == 0
     plt.close(fig)
 
@@ -149,7 +150,8 @@ def test_face_view_mirrors_the_quarter_model():
     g = face_view(run)
     assert g["x"].shape == (3, 8)
     assert_allclose(g["x"][0], [-3.5, -2.5, -1.5, -0.5, 0.5, 1.5, 2.5, 3.5])
-    assert_allclose(g["damage"][0, [3, 4]], 0.7) and g["damage"].sum() == pytest.approx(1.4)
+    assert_allclose(g["damage"][0, [3, 4]], 0.7)
+    assert g["damage"].sum() == pytest.approx(1.4)
     assert_allclose(g["compaction"], 1.5e-3)  # the largest through the width
 
 
