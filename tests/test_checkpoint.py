@@ -38,8 +38,7 @@ def sphrc_cmd(*args):
 
 
 def run(*args):
-    out = subprocess.run(sphrc_cmd(*args), capture_output=True, text=True, timeout=600)
-    return out
+    return subprocess.run(sphrc_cmd(*args), capture_output=True, text=True, timeout=600)
 
 
 def assert_same_variables(a, b):

@@ -22,10 +22,10 @@ def label(value, unit):
     return f"{value * 1e3:g}mm" if unit == "mm" else f"{value:g}{unit}"
 
 
-def run_case(study, specimen_file, drop_height, spacing, materials_file, particles=None, name=None):
+def run_case(study, specimen_file, drop_height, spacing, materials_file, name, particles=None):
     """The impact case (schemas/impact.schema.yaml) of one run of the study."""
     case = {
-        "name": name or f"{specimen_file}-H{drop_height:g}-dx{spacing:g}",
+        "name": name,
         "specimen": str(specimen_file),
         "materials": str(materials_file),
         "drop_height": float(drop_height),

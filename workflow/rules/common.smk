@@ -36,7 +36,7 @@ def run_name(specimen, height, dx):
 def impact_case(specimen, height, dx, particles=None):
     """The case of one run (see sphrc.study.run_case)."""
     return run_case(STUDY, SPECIMENS[specimen], HEIGHTS[height], SPACINGS[dx], config["materials_file"],
-                    particles, name=run_name(specimen, height, dx))
+                    run_name(specimen, height, dx), particles)
 
 
 RUNS = [(s, h, dx) for s in SPECIMENS for h in HEIGHTS for dx in SPACINGS]
