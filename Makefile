@@ -30,8 +30,10 @@ bench: $(STAMP)
 lint: $(STAMP)
 	$(BIN)/snakemake --lint
 
-# numba's on-disk cache does not see edits in a callee's module: clear it after editing kernels
+# the numba cache lives in src/sphrc/__pycache__/numba-<hash of the sources> (a new one after any
+# edit, see sphrc/__init__.py); this removes all of them
 clean-cache:
+	rm -rf src/sphrc/__pycache__/numba-*
 	find src -name "*.nbi" -delete -o -name "*.nbc" -delete
 
 clean:

@@ -39,7 +39,16 @@ materials:
     yield_strength: 418.0e6
     hardening_modulus: 2.0e9
     fracture_strain: 0.1
+bond:
+  law: fib2010
+  tau_max_factor: 2.5
+  s1: 1.0e-3
+  s2: 2.0e-3
+  s3: 1.0e-2
+  alpha: 0.4
+  tau_f_ratio: 0.4
 provenance:
+  bond: "fib Model Code 2010, 6.1.1, Table 6.1-1: pull-out failure, good bond conditions (tau_max = 2.5 sqrt(f_ck), s1 = 1 mm, s2 = 2 mm, s3 = clear rib spacing, alpha = 0.4, tau_f = 0.4 tau_max); s3 = 10 mm ASSUMED (rib spacing not known here)"
   concrete.compressive_strength: "UNVERIFIED: 42 MPa, commonly reported for the tests (model-notes 3, 6)"
   concrete.fracture_energy: "ASSUMED: within the 100-150 N/m range of model-notes 3"
   concrete (other values): "defaults of model-notes 3: f_t = 0.33 sqrt(f'c), E = 4700 sqrt(f'c), nu = 0.2, rho = 2400"

@@ -179,3 +179,17 @@ def test_a_mismatched_checkpoint_names_the_difference_unless_forced(tmp_path):
 def test_config_differences_lists_changed_added_and_removed_keys():
     assert config_differences({"a": {"b": 1, "c": 2}, "d": 3}, {"a": {"b": 1, "c": 5}, "e": 4}) == [
         "a.c: 2 -> 5", "d: 3 -> '(absent)'", "e: '(absent)' -> 4"]
+
+
+def test_a_concrete_case_with_derived_defaults_checkpoints(tmp_path):
+    # regression: f_t and E derived from f'c were numpy floats, which the YAML config of a
+    # checkpoint cannot hold; saving crashed
+    case = {"geometry": {"lower": [0, 0, 0], "upper": [0.04, 0.02, 0.02], "spacing": 0.01},
+            "material": {"model": "concrete", "compressive_strength": 42e6},
+            "initial_velocity": [0.0, 0.0, -1.0], "time": {"end": 1e-5, "output_interval": 1e-6}}
+    sim = Simulation(case)
+    for _ in range(3):
+        sim.step()
+    path = Checkpointer(tmp_path, sim.case, every_steps=1).save(sim)
+    assert path.is_file()
+    assert type(sim.case["material"]["tensile_strength"]) is float

@@ -277,3 +277,20 @@ def test_crack_band_snap_back_is_rejected():
     # a crack band wider than 2 G_f E / f_t^2 would need a snap-back: refused, naming the key
     with pytest.raises(ConfigError, match="geometry.spacing"):
         drive({**CONCRETE, "fracture_energy": 1.0}, [uniaxial(1e-5, 1e-3, 2)], spacing=0.5)
+
+
+def test_an_open_crack_transfers_no_lateral_stress_in_uniaxial_strain():
+    # reference: a laterally confined point pulled past failure. With the symmetrically
+    # degraded stiffness the crack carries no normal stress and no Poisson stress of its own
+    # opening: every stress < 1 % of f_t (acceptance; measured 1e-5 of f_t), the lateral
+    # directions stay undamaged, and the recorded dissipation equals the stress work (1 %)
+    mat = concrete(rate_effects=NO_RATE)
+    L = np.zeros((3, 3))
+    L[0, 0] = 1e-5
+    ds = drive(mat, [{"L": L, "duration": 0.02 / 1e-5, "steps": 4000, "stress_free": []}], spacing=0.02)
+    s = ds.stress.values
+    ft = mat["tensile_strength"]
+    assert abs(s[-1]).max() < 0.01 * ft
+    assert_allclose(ds.damage.values[-1], [1.0, 0.0, 0.0], atol=1e-12)
+    work = np.trapezoid(s[:, 0, 0], ds.strain.values[:, 0, 0])
+    assert_allclose(float(ds.damage_dissipation[-1]), work, rtol=0.01)

@@ -22,6 +22,10 @@ def compressed_cube(material, rate, strain, n=6, dx=0.01):
         "symmetry": {"x": 0.0, "y": 0.0, "z": 0.0},
         "fixed": [{"lower": [0, 0, H - dx], "upper": [H, H, H], "velocity": [None, None, -rate * H]}],
         "time": {"end": strain / rate, "output_interval": strain / rate},
+        # hourglass control off: its elastic stiffness resists plastic flow (at the default
+        # alpha = 1 the cube peaks 13 % above f'c and the steel plateau lies 5 % above f_y, a
+        # known limit of the control, README); these tests check the material models
+        "solver": {"hourglass_coefficient": 0.0},
     }
     sim = Simulation(case)
     away = sim.particles.X[:, 2] < H - 2 * dx

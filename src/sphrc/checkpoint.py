@@ -22,7 +22,7 @@ from .history import SCALARS
 from .output import git_revision
 
 PARTICLE_FIELDS = ("u", "x", "v", "a", "stress", "F", "L", "J", "P", "state", "e_int", "f_hg", "f_av",
-                   "f_contact", "bc_velocity")
+                   "f_contact", "f_rebar", "bc_velocity")
 HISTORY_LISTS = ("probe_displacement", "probe_velocity", "wall_force", "wall_impulse", "rigid_displacement",
                  "rigid_velocity")
 

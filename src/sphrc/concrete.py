@@ -21,9 +21,13 @@ d_a in [0, 1] that never decreases:
     d = 1 - e_cr (e_u - kappa) / (kappa (e_u - e_cr)),   e_cr = f_t / E,  e_u = 2 G_f / (f_t h)
 
 i.e. linear softening from f_t to zero over a crack band h = particle spacing, so that the
-energy dissipated per unit crack area is G_f at any resolution. In the crack frame
-sigma_ab = phi_a phi_b sigma_eff_ab with phi_a = sqrt(1 - d_a) (phi_a = 1 for a normal stress
-that is compressive: cracks close).
+energy dissipated per unit crack area is G_f at any resolution; e_a is the elastic normal
+strain along n_a (C^-1 sigma_eff). The stiffness is degraded symmetrically, sigma = Phi C Phi e
+in the crack frame with Phi = diag(phi_a), phi_a = sqrt(1 - d_a), the normal part acting on
+the opening strain only (a closed crack, e_a <= 0, carries compression; see _degrade): a fully
+open crack transfers neither normal stress nor the Poisson stress of its own opening, and
+the damage dissipation psi(d_old) - psi(d_new) at fixed strain equals the stress work less
+the stored energy.
 """
 
 import numpy as np
@@ -32,7 +36,7 @@ from numba import njit
 from .dif import _cdif, _tdif
 from .linalg3 import _matmul, _rotate, _sym_eig, _sym_eigvals
 from .state import (P_ALPHA, P_CAPSCALE, P_CRATE, P_E, P_FC, P_FT, P_G, P_GF, P_HBAND, P_HCAP,
-                    P_K, P_KDP, P_LAM, P_TRATE, S_CRACKED, S_DAMAGE, S_DIF_C, S_DIF_T, S_EPSP,
+                    P_K, P_KDP, P_LAM, P_NU, P_TRATE, S_CRACKED, S_DAMAGE, S_DIF_C, S_DIF_T, S_EPSP,
                     S_EVP, S_FRAME, S_KAPPA, S_SEFF, S_WD, S_WP)
 
 
@@ -173,35 +177,79 @@ def _concrete_update(prm, st, sig, D, Q, rate, dt, out):
                 out[a, b] = new[a, b]
         st[S_WP] += _contract(new, deps_p)
         return
-    # effective stress in the crack frame: loc = frame sigma_eff frame^T
+    # effective stress in the crack frame: loc = frame sigma_eff frame^T, and the elastic
+    # normal strains e_a = C^-1 sigma_eff along the crack normals
     loc = np.empty((3, 3))
     _rotate(new, frame, loc)
+    nu = prm[P_NU]
+    eps = np.empty(3)
+    for a in range(3):
+        eps[a] = (loc[a, a] - nu * (loc[0, 0] + loc[1, 1] + loc[2, 2] - loc[a, a])) / E
     e_cr = ft / E
     # the config rejects crack bands beyond the static snap-back limit; a large TDIF could still
     # push e_u below e_cr (at 2.4 x f_t for h > 0.28 m with the default concrete): then the
     # softening is as steep as it can be and dissipates less than G_f
     e_u = max(2.0 * prm[P_GF] / (ft * prm[P_HBAND]), 1.0000001 * e_cr)
+    phi_old = np.empty(3)
     phi = np.empty(3)
-    wd = 0.0
     for a in range(3):
-        e_a = loc[a, a] / E
-        if e_a > st[S_KAPPA + a]:
-            st[S_KAPPA + a] = e_a
-        d_new = max(_softening_damage(st[S_KAPPA + a], e_cr, e_u), st[S_DAMAGE + a])
-        if e_a > 0.0:
-            wd += 0.5 * E * e_a * e_a * (d_new - st[S_DAMAGE + a])
-        st[S_DAMAGE + a] = d_new
-        phi[a] = np.sqrt(1.0 - d_new)
-    st[S_WD] += wd
+        if eps[a] > st[S_KAPPA + a]:
+            st[S_KAPPA + a] = eps[a]
+        phi_old[a] = np.sqrt(1.0 - st[S_DAMAGE + a])
+        st[S_DAMAGE + a] = max(_softening_damage(st[S_KAPPA + a], e_cr, e_u), st[S_DAMAGE + a])
+        phi[a] = np.sqrt(1.0 - st[S_DAMAGE + a])
+    # damage dissipation: the strain energy released at fixed strain, psi(d_old) - psi(d_new)
+    st[S_WD] += _degraded_energy(loc, eps, phi_old, lam, G) - _degraded_energy(loc, eps, phi, lam, G)
+    _degrade(loc, eps, phi, lam, G)
+    _rotate(loc, frame.T.copy(), out)  # back to the global frame: frame^T loc frame
+    # plastic work with the stress the material actually carries (the degraded one)
+    st[S_WP] += _contract(out, deps_p)
+
+
+@njit(cache=True, inline="always")
+def _g(e, phi):
+    """Degraded normal strain: phi e while the crack is open (e > 0), e once it has closed."""
+    return phi * e if e > 0.0 else e
+
+
+@njit(cache=True)
+def _degrade(loc, eps, phi, lam, G):
+    """Stress of the symmetrically degraded stiffness in the crack frame, in place:
+
+        sigma_aa = g_a' sum_b C_ab g_b,   g_a = phi_a e_a (open) or e_a (closed),
+        sigma_ab = phi_a phi_b sigma_eff_ab  (a != b),          C_aa = lam + 2G, C_ab = lam
+
+    i.e. sigma = d psi / d e with psi = _degraded_energy, continuous in e, so opening and closing
+    a crack at fixed damage does no net work. A fully open crack (phi_a = 0) carries no normal or
+    shear stress and no lateral (Poisson) stress from its own opening; a closed crack carries
+    compression."""
+    g = np.empty(3)
+    for a in range(3):
+        g[a] = _g(eps[a], phi[a])
+    for a in range(3):
+        s = 0.0
+        for b in range(3):
+            s += (lam + 2.0 * G if a == b else lam) * g[b]
+        loc[a, a] = (phi[a] if eps[a] > 0.0 else 1.0) * s
     for a in range(3):
         for b in range(3):
             if a != b:
                 loc[a, b] *= phi[a] * phi[b]
-            elif loc[a, a] > 0.0:  # an open crack carries (1 - d) of the normal stress
-                loc[a, a] *= phi[a] * phi[a]
-    _rotate(loc, frame.T.copy(), out)  # back to the global frame: frame^T loc frame
-    # plastic work with the stress the material actually carries (the degraded one)
-    st[S_WP] += _contract(out, deps_p)
+
+
+@njit(cache=True)
+def _degraded_energy(loc, eps, phi, lam, G):
+    """Strain energy density 1/2 g . C g + sum_(a != b) phi_a phi_b s_ab^2 / 4G (see _degrade),
+    with ``loc`` the effective stress in the crack frame."""
+    w = 0.0
+    for a in range(3):
+        ga = _g(eps[a], phi[a])
+        for b in range(3):
+            if a == b:
+                w += 0.5 * (lam + 2.0 * G) * ga * ga
+            else:
+                w += 0.5 * lam * ga * _g(eps[b], phi[b]) + 0.5 * phi[a] * phi[b] * loc[a, b] ** 2 / (2.0 * G)
+    return w
 
 
 @njit(cache=True, inline="always")

@@ -198,11 +198,6 @@ def _check_case(case):
         if np.linalg.norm(wall["normal"]) == 0:
             raise ConfigError(f"config key 'walls.{n}.normal' = {wall['normal']} is not allowed: "
                               "must be a non-zero vector")
-    sol = case["solver"]
-    if sol["gradient_correction"] == "quadratic" and sol["hourglass_coefficient"] > 0:
-        raise ConfigError(f"config key 'solver.hourglass_coefficient' = {sol['hourglass_coefficient']} "
-                          "is not allowed with solver.gradient_correction = 'quadratic': must be 0 "
-                          "(the quadratic weights need no hourglass control; it makes them unstable)")
     if case["time"]["output_interval"] > case["time"]["end"]:
         raise ConfigError(f"config key 'time.output_interval' = {case['time']['output_interval']} "
                           f"is not allowed: must not exceed time.end = {case['time']['end']}")

@@ -14,6 +14,7 @@ SCALARS = {
     "contact_work": ("J", "work done by the contact forces"),
     "gravity_work": ("J", "work done by gravity"),
     "boundary_work": ("J", "work done by the reactions holding prescribed velocities"),
+    "bond_work": ("J", "work done by the bond forces between reinforcement and concrete"),
     "energy_error": ("J", "energy balance error: E_kin + E_int - sum of work - E_kin(0)"),
     "min_pair_distance": ("m", "smallest distance between neighbouring particles"),
     "max_speed": ("m s-1", "largest particle speed"),
@@ -23,6 +24,8 @@ SCALARS = {
     "max_damage": ("1", "largest damage of any particle along any crack normal"),
     "max_equivalent_plastic_strain": ("1", "largest equivalent plastic strain (steel)"),
     "min_volumetric_plastic_strain": ("1", "most negative volumetric plastic strain (compaction)"),
+    "max_bar_strain": ("1", "largest axial strain of any reinforcement element"),
+    "bar_strain_jump": ("1", "largest axial-strain difference between neighbouring elements of one bar"),
     "max_principal_stress": ("Pa", "largest principal stress of any particle (tension positive)"),
     "min_principal_stress": ("Pa", "smallest principal stress of any particle (tension positive)"),
 }

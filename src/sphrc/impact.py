@@ -80,7 +80,9 @@ class ImpactSimulation(Simulation):
         for body in rigid:  # rest every body on the discrete surface (see _place)
             _place(body, model.X, dx / 2, c["gap"] if body.moving else 0.0)
         probes = {"midspan_bottom": [0.0, 0.0, 0.0], "midspan_top": [0.0, 0.0, d]}
-        self._setup(particles, model.materials, model.planes, rigid, probes)
+        bond = validate(dict(load_yaml(c["materials"]).get("bond", {})),
+                        load_schema("case")["properties"]["bond"])
+        self._setup(particles, model.materials, model.planes, rigid, probes, model.reinforcement_lines(), bond)
         inelastic = [m["model"] for m in model.materials] == ["concrete"] + ["steel"] * (len(model.materials) - 1)
         self.estimate = rigid_plastic_estimate(spec, materials, c.get("drop_height", 0.0)) if inelastic else None
         self.snapshot_times = sorted(c["snapshots"])

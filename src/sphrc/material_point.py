@@ -109,7 +109,7 @@ def _solve_step(model, prm, st, sig, L, free, dt, E, nu):
         if not free:
             break
         residual = np.array([out[a, b] for a, b in free])
-        scale = max(np.abs(out).max(), 1.0)
+        scale = max(np.abs(out).max(), 1e-6 * E)  # an open crack carries ~0: round-off of the effective stress
         if np.abs(residual).max() <= 1e-9 * scale:
             break
         # Newton-like correction with the elastic stiffness of the free components

@@ -18,6 +18,7 @@ import numpy as np
 from numba import njit
 
 from .concrete import _concrete_update
+from .config import ConfigError
 from .linalg3 import _hughes_winget, _rotate, _sym_eigvals
 from .state import (CONCRETE, MODEL_CODES, NPARAM, P_ALPHA, P_CAPSCALE, P_CRATE, P_E,
                     P_EPS_F, P_FC, P_FT, P_FY, P_G, P_GF, P_H, P_HBAND, P_HCAP, P_K, P_KDP,
@@ -29,8 +30,9 @@ def concrete_defaults(mat):
     """Fill the concrete values derived from f'c (model-notes section 3): f_t = 0.33 sqrt(f'c)
     MPa, E = 4700 sqrt(f'c) MPa, unless given."""
     fc_mpa = mat["compressive_strength"] / 1e6
-    mat.setdefault("tensile_strength", 0.33 * np.sqrt(fc_mpa) * 1e6)
-    mat.setdefault("youngs_modulus", 4700.0 * np.sqrt(fc_mpa) * 1e6)
+    # plain floats: the material goes into the run's config, which checkpoints write as YAML
+    mat.setdefault("tensile_strength", float(0.33 * np.sqrt(fc_mpa) * 1e6))
+    mat.setdefault("youngs_modulus", float(4700.0 * np.sqrt(fc_mpa) * 1e6))
     return mat
 
 
@@ -46,7 +48,7 @@ def drucker_prager_constants(mat):
 
 
 def parameter_row(mat, spacing):
-    """The table row of one validated material dict; ``spacing`` is the crack band width."""
+    """The table row of one validated material dict; ``spacing`` is the crack band width, m."""
     row = np.zeros(NPARAM)
     E, nu = mat["youngs_modulus"], mat["poisson_ratio"]
     row[P_E], row[P_NU], row[P_RHO] = E, nu, mat["density"]
@@ -66,6 +68,11 @@ def parameter_row(mat, spacing):
         row[P_GF] = mat["fracture_energy"]
         row[P_CRATE] = float(mat["rate_effects"]["compression"])
         row[P_TRATE] = float(mat["rate_effects"]["tension"])
+        limit = 2 * mat["fracture_energy"] * E / mat["tensile_strength"] ** 2
+        if spacing >= limit:
+            raise ConfigError(f"config key 'solver.crack_band_factor' gives a crack band of {spacing:.4g} m, "
+                              f"not allowed with fracture_energy = {mat['fracture_energy']}: it must be "
+                              f"below 2 G_f E / f_t^2 = {limit:.4g} m (else snap-back)")
         row[P_HBAND] = spacing
     return row
 

@@ -34,6 +34,15 @@ class NeighbourList:
     def counts(self):
         return np.diff(self.offsets)
 
+    def restricted(self, keep):
+        """The list with only the pairs whose two particles are both in ``keep`` (bool, N);
+        the other particles keep empty rows."""
+        i = np.repeat(np.arange(self.offsets.size - 1), self.counts())
+        sel = keep[i] & keep[self.j]
+        offsets = np.concatenate([[0], np.cumsum(np.bincount(i[sel], minlength=keep.size))])
+        return NeighbourList(offsets.astype(np.int64), self.j[sel], self.mirror[sel], self.w0[sel],
+                             self.grad0[sel])
+
 
 @njit(cache=True, inline="always")
 def _reflect(x, m, planes, k):

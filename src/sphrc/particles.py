@@ -36,6 +36,7 @@ class Particles:
     f_hg: np.ndarray = field(init=False)  # (N, 3) hourglass-control force, N
     f_av: np.ndarray = field(init=False)  # (N, 3) artificial-viscosity force, N
     f_contact: np.ndarray = field(init=False)  # (N, 3) contact force, N
+    f_rebar: np.ndarray = field(init=False)  # (N, 3) truss and bond forces of the reinforcement, N
     bc_mask: np.ndarray = field(init=False)  # (N, 3) bool: velocity component prescribed
     bc_velocity: np.ndarray = field(init=False)  # (N, 3) prescribed velocity, m/s
 
@@ -58,6 +59,7 @@ class Particles:
         self.f_hg = np.zeros((n, 3))
         self.f_av = np.zeros((n, 3))
         self.f_contact = np.zeros((n, 3))
+        self.f_rebar = np.zeros((n, 3))
         self.bc_mask = np.zeros((n, 3), dtype=np.bool_)
         self.bc_velocity = np.zeros((n, 3))
 
@@ -78,3 +80,11 @@ def box_lattice(lower, upper, spacing):
     axes = [lower[k] + (np.arange(counts[k]) + 0.5) * spacing for k in range(3)]
     grid = np.meshgrid(*axes, indexing="ij")
     return np.stack([g.ravel() for g in grid], axis=1)
+
+
+def line_points(p0, p1, spacing):
+    """Cell-centred points on the segment p0-p1, spacing ~dx; returns (points, ds)."""
+    length = np.linalg.norm(p1 - p0)
+    n = max(int(np.rint(length / spacing)), 1)
+    t = (np.arange(n) + 0.5) / n
+    return p0 + t[:, None] * (p1 - p0), length / n

@@ -12,3 +12,8 @@ JIS_BARS = {
 def bar_area(size):
     """Nominal cross-sectional area of a JIS bar size such as 'D16', m^2."""
     return JIS_BARS[size][1]
+
+
+def bar_diameter(size):
+    """Nominal diameter of a JIS bar size, m."""
+    return JIS_BARS[size][0]

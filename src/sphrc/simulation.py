@@ -21,12 +21,14 @@ from tqdm import tqdm
 
 from . import tlsph
 from .checkpoint import PARTICLE_FIELDS, RunInterrupted, history_arrays, restore_history
-from .config import load_case
+from .config import check_material, load_case
 from .contact import RigidPlane, RigidSphere
 from .history import History
 from .materials import MaterialTable
+from .bond import BP_K0
 from .neighbours import build_neighbours, reverse_pairs
-from .particles import Particles, box_lattice
+from .particles import Particles, box_lattice, line_points
+from .reinforcement import B_SLIP, B_TAU, E_EQPS, E_FAILED, E_SIGMA, _bond_forces, _truss_forces, build_members
 from .state import P_E, P_RHO, S_DAMAGE, S_EQPS, S_EVP, S_FAILED, S_RATE, S_WD, S_WP
 
 
@@ -39,12 +41,16 @@ class InstabilityError(RuntimeError):
 
 
 def gradient_weights(particles, nl, h, planes, correction):
-    """Per-pair gradient weights G_ij, their sums per particle and the reverse weights G_ji."""
+    """Per-pair gradient weights G_ij, their sums per particle and the reverse weights G_ji
+    (particles without pairs, the reinforcement nodes, get none)."""
     p = particles
     G = np.empty((nl.pairs, 3))
     Gsum = np.empty((p.n, 3))
     status = tlsph._gradient_weights(p.X, p.vol, nl.offsets, nl.j, nl.mirror, nl.w0, nl.grad0,
                                      planes, h, correction == "quadratic", G, Gsum)
+    empty = nl.counts() == 0
+    Gsum[empty] = 0.0
+    status[empty] = 0
     if (status == 1).any():
         raise ValueError(f"{int((status == 1).sum())} particles have too few neighbours for a "
                          "gradient (singular correction): refine geometry.spacing")
@@ -64,12 +70,23 @@ class Simulation:
         X = box_lattice(geo["lower"], geo["upper"], dx)
         n = X.shape[0]
         mat = c["material"]
-        particles = Particles(X, np.full(n, dx ** 3), np.full(n, float(mat["density"])),
-                              np.zeros(n, dtype=np.int32), dx)
+        materials, vol, rho, index = [mat], np.full(n, dx ** 3), np.full(n, float(mat["density"])), np.zeros(n)
+        lines = []
+        for k, bar in enumerate(c["reinforcement"]):  # embedded bars: nodes after the lattice
+            pts, ds = line_points(np.array(bar["start"], float), np.array(bar["end"], float), dx)
+            area = bar.get("area", np.pi * bar["diameter"] ** 2 / 4)
+            materials.append(check_material(dict(bar["material"]), where=f"reinforcement.{k}.material"))
+            lines.append({"nodes": np.arange(len(X), len(X) + len(pts)), "area": area, "diameter": bar["diameter"],
+                          "material": k + 1, "segment_length": ds})
+            X = np.concatenate([X, pts])
+            vol = np.concatenate([vol, np.full(len(pts), area * ds)])
+            rho = np.concatenate([rho, np.full(len(pts), materials[-1]["density"])])
+            index = np.concatenate([index, np.full(len(pts), k + 1)])
+        particles = Particles(X, vol, rho, index.astype(np.int32), dx)
         planes = np.array([np.nan if c["symmetry"][a] is None else c["symmetry"][a] for a in "xyz"])
         rigid = [RigidPlane(w["name"], w["point"], w["normal"]) for w in c["walls"]]
         rigid += [RigidSphere(b["name"], b["center"], b["radius"], b["mass"], b["velocity"]) for b in c["spheres"]]
-        self._setup(particles, [mat], planes, rigid, c["probes"])
+        self._setup(particles, materials, planes, rigid, c["probes"], lines, c["bond"])
         particles.v[:] = c["initial_velocity"]
         for box in c["fixed"]:
             inside = np.all((X >= np.array(box["lower"]) - 1e-12) & (X <= np.array(box["upper"]) + 1e-12), axis=1)
@@ -79,19 +96,35 @@ class Simulation:
                     particles.bc_velocity[inside, k] = vk
                     particles.v[inside, k] = vk
 
-    def _setup(self, particles, materials, planes, rigid, probes):
-        """Neighbours, gradient weights, material table, rigid bodies and recorders; solver,
-        gravity and time settings come from ``self.case``."""
+    def _setup(self, particles, materials, planes, rigid, probes, lines=(), bond=None):
+        """Neighbours, gradient weights, material table, reinforcement, rigid bodies and
+        recorders; solver, gravity and time settings come from ``self.case``.
+
+        ``lines``: reinforcement lines (reinforcement.build_members) whose nodes are particles
+        outside the SPH continuum, bonded to ``materials[0]`` by the ``bond`` law."""
         c, p = self.case, particles
         sol = c["solver"]
         self.particles = p
-        self.materials = MaterialTable.build(materials, p.material, p.spacing)
+        self.materials = MaterialTable.build(materials, p.material, sol["crack_band_factor"] * p.spacing)
         self.h = sol["smoothing_length_ratio"] * p.spacing
         self.planes = np.asarray(planes, float)
         self._planes = np.nan_to_num(self.planes)
-        self.nl = build_neighbours(p.X, self.h, self.planes)
+        nl = build_neighbours(p.X, self.h, self.planes)
+        self.active = np.ones(p.n, dtype=np.bool_)  # particles of the SPH continuum
+        for ln in lines:
+            self.active[np.asarray(ln["nodes"])] = False
+        self.nl = nl.restricted(self.active) if lines else nl
+        self.members = None
+        if lines:
+            def stencil(i):
+                sl = slice(nl.offsets[i], nl.offsets[i + 1])
+                keep = self.active[nl.j[sl]]
+                return nl.j[sl][keep], nl.mirror[sl][keep].astype(np.int64), nl.w0[sl][keep]
+            self.members = build_members(p.X, lines, self.h, self.planes, stencil, bond, materials[0])
         self.G, self.Gsum, self.Grev = gradient_weights(p, self.nl, self.h, self._planes,
                                                         sol["gradient_correction"])
+        self._hg_scale = np.ones(p.n)  # hourglass stiffness factors (tlsph._damage_scale)
+        self._E_contact = np.where(self.active, self.materials.E, 0.0)  # nodes lie inside the concrete
         self.gravity = np.array(c["gravity"], dtype=float)
         self.rigid = rigid
         # a penalty contact is a spring of frequency w = sqrt(kappa E / rho) / dx per particle;
@@ -99,6 +132,10 @@ class Simulation:
         E, rho = self.materials.params[:, P_E], self.materials.params[:, P_RHO]
         self._dt_contact = (p.spacing / np.sqrt(sol["contact_stiffness"] * E / rho).max()
                             if rigid else np.inf)
+        if self.members is not None:  # bond springs: dt <= 1 / w as for contact
+            m = self.members
+            k = m.transverse_stiffness + m.bond_params[:, BP_K0] * m.perimeter_length
+            self._dt_contact = min(self._dt_contact, float(np.sqrt(p.mass[m.node] / k).min()))
         self.probe_names = list(probes)
         self.probe_index = np.array([int(np.argmin(np.linalg.norm(p.X - np.array(pt), axis=1)))
                                      for pt in probes.values()], dtype=np.int64)
@@ -110,7 +147,7 @@ class Simulation:
         self.dt = 0.0
         self._dt0 = None
         self.work = dict(hourglass_work=0.0, viscous_work=0.0, contact_work=0.0, gravity_work=0.0,
-                         boundary_work=0.0)
+                         boundary_work=0.0, bond_work=0.0)
         self.wall_force = np.zeros((len(rigid), 3))
         self.wall_impulse = np.zeros((len(rigid), 3))
         self.f_stress = np.zeros((p.n, 3))
@@ -130,16 +167,30 @@ class Simulation:
         p, nl = self.particles, self.nl
         return tlsph._deformation(p.u, p.v, nl.offsets, nl.j, nl.mirror, self.G, p.F, p.L, p.J)
 
-    def _compute_forces(self):
+    def _compute_forces(self, dt=0.0):
+        """Forces and accelerations of the current state; with dt > 0 the reinforcement's
+        element and bond states advance by dt. Returns the bond work increment."""
         p, nl, s, el = self.particles, self.nl, self.case["solver"], self.materials
         p.f_contact[:] = 0.0
         for k, body in enumerate(self.rigid):
-            self.wall_force[k] = body.contact(p, el.E, s["contact_stiffness"])
+            self.wall_force[k] = body.contact(p, self._E_contact, s["contact_stiffness"])
         av = s["artificial_viscosity"]
+        tlsph._damage_scale(p.state, self.active, s["hourglass_damage_floor"], self._hg_scale)
         tlsph._forces(p.X, p.x, p.v, p.mass, p.vol, p.rho0, p.J, p.F, p.P, el.E, el.c, nl.offsets,
                       nl.j, nl.mirror, nl.w0, self.Grev, self.Gsum, self._planes, self.h,
-                      s["hourglass_coefficient"], av["alpha"], av["beta"], self.f_stress, p.f_hg, p.f_av)
-        tlsph._accelerate(p.mass, self.f_stress, p.f_hg, p.f_av, p.f_contact, self.gravity, p.a)
+                      s["hourglass_coefficient"], self._hg_scale, av["alpha"], av["beta"], self.f_stress,
+                      p.f_hg, p.f_av)
+        dw_bond = 0.0
+        p.f_rebar[:] = 0.0
+        m = self.members
+        if m is not None:
+            _truss_forces(p.x, p.v, m.elem_a, m.elem_b, m.elem_mirror, self._planes, m.elem_area,
+                          m.elem_length, m.elem_material, el.params, m.elem_state, dt, p.f_rebar, p.e_int)
+            dw_bond = _bond_forces(p.u, m.node, m.tangent, m.perimeter_length, m.transverse_stiffness,
+                                   m.bond_offsets, m.bond_j, m.bond_mirror, m.bond_phi, m.bond_params,
+                                   m.bond_state, dt > 0.0, p.f_rebar)
+        tlsph._accelerate(p.mass, self.f_stress, p.f_hg, p.f_av, p.f_contact, p.f_rebar, self.gravity, p.a)
+        return dw_bond
 
     def _power(self):
         """Power of each recorded work; moving rigid bodies add the contact reaction and gravity
@@ -174,12 +225,14 @@ class Simulation:
                 body.center = body.center + dt * body.velocity
         jmin = self._update_deformation()
         tlsph._stress_update(p.stress, p.L, p.F, p.J, p.vol, p.material, el.model, el.params, p.state,
-                             dt, p.P, p.e_int)
-        self._compute_forces()
+                             dt, self.active, p.P, p.e_int)
+        dw_bond = self._compute_forces(dt)
         self.wall_impulse += 0.5 * dt * (force_old + self.wall_force)
         dw = 0.5 * dt * (p_old + self._power())
-        for k, key in enumerate(self.work):
+        for k, key in enumerate(("hourglass_work", "viscous_work", "contact_work", "gravity_work",
+                                 "boundary_work")):
             self.work[key] += dw[k]
+        self.work["bond_work"] += dw_bond
         tlsph._kick(p.v, p.a, 0.5 * dt, p.bc_mask, p.bc_velocity)
         self._kick_rigid(0.5 * dt)
         self.dt = dt
@@ -227,11 +280,15 @@ class Simulation:
                     max_speed=float(np.sqrt((p.v ** 2).sum(axis=1)).max()),
                     min_jacobian=float(p.J.min()))
         scal["max_principal_stress"], scal["min_principal_stress"] = tlsph._principal_stress_range(p.stress)
-        st = p.state
-        scal.update(plastic_work=float(st[:, S_WP] @ p.vol), damage_dissipation=float(st[:, S_WD] @ p.vol),
+        st, m = p.state, self.members
+        scal.update(plastic_work=float(st[:, S_WP] @ p.vol) + (m.plastic_work() if m else 0.0),
+                    damage_dissipation=float(st[:, S_WD] @ p.vol),
                     max_damage=float(st[:, S_DAMAGE:S_DAMAGE + 3].max()),
-                    max_equivalent_plastic_strain=float(st[:, S_EQPS].max()),
-                    min_volumetric_plastic_strain=float(st[:, S_EVP].min()))
+                    max_equivalent_plastic_strain=float(max(st[:, S_EQPS].max(),
+                                                            m.elem_state[:, E_EQPS].max() if m else 0.0)),
+                    min_volumetric_plastic_strain=float(st[:, S_EVP].min()),
+                    max_bar_strain=float(m.axial_strain().max()) if m else 0.0,
+                    bar_strain_jump=m.zigzag() if m else 0.0)
         idx = self.probe_index
         moving = [(b.center - b.start, b.velocity) if b.moving else (np.zeros(3), np.zeros(3))
                   for b in self.rigid]
@@ -248,20 +305,48 @@ class Simulation:
 
         i1 = np.trace(p.stress, axis1=1, axis2=2)
         dev = p.stress - i1[:, None, None] / 3 * np.eye(3)
+        von_mises = np.sqrt(1.5 * (dev ** 2).sum(axis=(1, 2)))
+        eqps = st[:, S_EQPS].copy()
+        m = self.members
+        if m is not None:  # a node shows the uniaxial stress of its elements (largest magnitude)
+            sig = m.node_values(m.elem_state[:, E_SIGMA], p.n, lambda a, b: np.where(abs(b) > abs(a), b, a))
+            nodes = m.node
+            i1[nodes], von_mises[nodes] = sig[nodes], np.abs(sig[nodes])
+            eqps[nodes] = m.node_values(m.elem_state[:, E_EQPS], p.n)[nodes]
         return {
             "reference_position": v(vec, p.X, "m", "particle position at t = 0"),
             "displacement": v(vec, p.u, "m", "particle displacement at the end of the run"),
             "velocity": v(vec, p.v, "m s-1", "particle velocity at the end of the run"),
             "material_index": v("particle", p.material, "1", "index of the particle's material"),
             "pressure": v("particle", -i1 / 3, "Pa", "pressure -I1/3 (compression positive)"),
-            "von_mises_stress": v("particle", np.sqrt(1.5 * (dev ** 2).sum(axis=(1, 2))), "Pa",
-                                  "von Mises equivalent stress"),
+            "von_mises_stress": v("particle", von_mises, "Pa", "von Mises equivalent stress"),
             "damage": v(("particle", "crack"), st[:, S_DAMAGE:S_DAMAGE + 3], "1",
                         "damage along the three crack normals"),
-            "equivalent_plastic_strain": v("particle", st[:, S_EQPS], "1", "equivalent plastic strain (steel)"),
+            "equivalent_plastic_strain": v("particle", eqps, "1", "equivalent plastic strain (steel)"),
             "volumetric_plastic_strain": v("particle", st[:, S_EVP], "1", "volumetric plastic strain"),
             "strain_rate": v("particle", st[:, S_RATE], "s-1", "effective strain rate in the last step"),
             "failed": v("particle", st[:, S_FAILED], "1", "1 where the steel has fractured"),
+            **self._member_fields(v),
+        }
+
+    def _member_fields(self, v):
+        """Per-element fields of the reinforcement (dimension ``bar_element``)."""
+        m = self.members
+        if m is None:
+            return {}
+        p, el = self.particles, "bar_element"
+        mid = 0.5 * (p.X[m.elem_a] + np.where(m.elem_mirror[:, None] > 0, p.X[m.elem_a], p.X[m.elem_b]))
+        es = m.elem_state
+        return {
+            "bar_element_position": v((el, "component"), mid, "m",
+                                      "reference position of the element's first node and second node mean"),
+            "bar_element_line": v(el, m.elem_line, "1", "reinforcement line of the element"),
+            "bar_axial_strain": v(el, m.axial_strain(), "1", "axial strain l / L0 - 1 of the bar element"),
+            "bar_axial_stress": v(el, es[:, E_SIGMA], "Pa", "axial stress of the bar element"),
+            "bar_plastic_strain": v(el, es[:, E_EQPS], "1", "equivalent plastic strain of the bar element"),
+            "bar_failed": v(el, es[:, E_FAILED], "1", "1 where the bar element has fractured"),
+            "bond_slip": v("bar_node", m.bond_state[:, B_SLIP], "m", "slip of the bar node relative to the concrete"),
+            "bond_stress": v("bar_node", m.bond_state[:, B_TAU], "Pa", "bond stress at the bar node"),
         }
 
     def to_dataset(self):
@@ -283,6 +368,8 @@ class Simulation:
                    clock=np.array([self.time, self._next_output, self.dt, self._dt0, self._initial_energy,
                                    self.wall_time]),
                    step_count=np.array(self.step_count), **history_arrays(self.history))
+        if self.members is not None:
+            out.update(members_elem_state=self.members.elem_state, members_bond_state=self.members.bond_state)
         return out
 
     def restore_state(self, data):
@@ -291,6 +378,9 @@ class Simulation:
         for k in PARTICLE_FIELDS:
             getattr(p, k)[...] = data[f"particles_{k}"]
         self.f_stress[...] = data["f_stress"]
+        if self.members is not None:
+            self.members.elem_state[...] = data["members_elem_state"]
+            self.members.bond_state[...] = data["members_bond_state"]
         self.wall_force[...] = data["wall_force"]
         self.wall_impulse[...] = data["wall_impulse"]
         for k, body in enumerate(self.rigid):

@@ -2,11 +2,11 @@
 
 Concrete fills the modelled part of the beam on a cell-centred lattice fitted to the box
 (spacings within the nominal dx per axis). Reinforcement is thinner than any practical
-particle spacing, so each bar and each stirrup leg is a line of steel particles on its design
-axis, spaced ~dx along it, each with volume A ds (A the nominal bar area). A bar's
-cross-sectional area, axial stiffness E A and yield force f_y A are therefore exact at every
-spacing, and its axis sits exactly at the design position. The bars share neighbours with the
-concrete, so the bond is perfect. The steel volume is taken out of the surrounding concrete
+particle spacing, so each bar and each stirrup leg is a line of nodes on its design axis,
+spaced ~dx along it, each with volume A ds (A the nominal bar area). The nodes become 1-D truss
+members bonded to the concrete (reinforcement.py), so a bar's cross-sectional area, axial
+stiffness E A and yield force f_y A are exact at every spacing, and its axis sits exactly at
+the design position. The steel volume is taken out of the surrounding concrete
 (kernel-weighted), so the total mass is right.
 
 Model extents (x along the beam from mid-span, y across from the mid-plane, z up):
@@ -20,7 +20,8 @@ import yaml
 
 from .config import ConfigError, check_material, load_schema, load_yaml, validate
 from .neighbours import build_neighbours
-from .rebar import bar_area
+from .particles import line_points
+from .rebar import bar_area, bar_diameter
 
 MODELS = ("quarter", "half", "full")
 CONCRETE_KIND, BAR_KIND, STIRRUP_KIND = 0, 1, 2
@@ -79,6 +80,13 @@ class SpecimenModel:
         rho_c = self.materials[0]["density"]
         return (np.prod(hi - lo) - v_steel) * rho_c + steel
 
+    def reinforcement_lines(self):
+        """The bars and stirrup legs as lines for reinforcement.build_members."""
+        return [{"nodes": np.arange(b["first"], b["first"] + b["count"]), "area": b["area"],
+                 "diameter": b["diameter"], "material": b["material"], "segment_length": b["segment_length"],
+                 "mirror_start": b["mirror_start"], "mirror_end": b["mirror_end"], "closed_to": b["closed_to"]}
+                for b in self.bars]
+
     def summary(self):
         """Lines: particle counts per material, steel area per bar, mass against nominal."""
         lines = [f"{self.spec['name']} {self.model} model at dx = {self.spacing * 1e3:g} mm: "
@@ -120,14 +128,6 @@ def fitted_lattice(lower, upper, dx):
     return np.stack([g.ravel() for g in grid], axis=1), float(np.prod(steps))
 
 
-def _line(p0, p1, dx):
-    """Cell-centred points on the segment p0-p1, spacing ~dx; returns (points, ds)."""
-    length = np.linalg.norm(p1 - p0)
-    n = max(int(np.rint(length / dx)), 1)
-    t = (np.arange(n) + 0.5) / n
-    return p0 + t[:, None] * (p1 - p0), length / n
-
-
 def build_specimen(spec, materials, spacing, model="quarter", h_ratio=1.2):
     """Particles of ``spec`` at ``spacing`` for the ``model`` extent; ``materials`` maps names to
     material dicts (config/materials.yaml)."""
@@ -140,17 +140,21 @@ def build_specimen(spec, materials, spacing, model="quarter", h_ratio=1.2):
         [np.zeros(len(Xc), int)], [np.full(len(Xc), -1)]
     bars = []
 
-    def add(points, ds, area, kind, mat_name, info):
-        keep = np.all((points >= lo - 1e-12) & (points <= hi + 1e-12), axis=1)
-        if not keep.any():
-            return
-        bars.append({**info, "area": float(area), "kind": kind, "material": names.index(mat_name),
-                     "length": float(ds * int(keep.sum())), "z": float(info["z"])})
-        parts_X.append(points[keep])
-        parts_v.append(np.full(int(keep.sum()), area * ds))
-        parts_m.append(np.full(int(keep.sum()), names.index(mat_name)))
-        parts_k.append(np.full(int(keep.sum()), kind))
-        parts_b.append(np.full(int(keep.sum()), len(bars) - 1))
+    def add(points, ds, size, kind, mat_name, info, key, mirror_start=0, mirror_end=0, closed_to=None):
+        outside = ~np.all((points >= lo - 1e-12) & (points <= hi + 1e-12), axis=1)
+        if outside.any():
+            raise ConfigError(f"specimen key '{key}': reinforcement line {info['name']} leaves the "
+                              f"modelled part of the beam at {points[outside][0].tolist()} m")
+        area, count = bar_area(size), len(points)
+        bars.append({**info, "area": float(area), "diameter": float(bar_diameter(size)), "kind": kind,
+                     "material": names.index(mat_name), "length": float(ds * count), "z": float(info["z"]),
+                     "segment_length": float(ds), "count": count, "first": int(sum(len(x) for x in parts_X)),
+                     "mirror_start": mirror_start, "mirror_end": mirror_end, "closed_to": closed_to})
+        parts_X.append(points)
+        parts_v.append(np.full(count, area * ds))
+        parts_m.append(np.full(count, names.index(mat_name)))
+        parts_k.append(np.full(count, kind))
+        parts_b.append(np.full(count, len(bars) - 1))
 
     L, b, d = spec["length"], spec["width"], spec["depth"]
     x_end = L / 2 - spec["end_cover"]
@@ -164,11 +168,12 @@ def build_specimen(spec, materials, spacing, model="quarter", h_ratio=1.2):
                                   "by the quarter model's symmetry plane; use model: half")
             if model == "quarter" and y < 0:
                 continue
-            pts, ds = _line(np.array([x0, y, z]), np.array([x_end, y, z]), spacing)
-            add(pts, ds, bar_area(layer["size"]), BAR_KIND, layer["material"],
-                {"name": f"{layer['face']}-{k}", "size": layer["size"], "y": float(y), "z": z})
+            pts, ds = line_points(np.array([x0, y, z]), np.array([x_end, y, z]), spacing)
+            add(pts, ds, layer["size"], BAR_KIND, layer["material"],
+                {"name": f"{layer['face']}-{k}", "size": layer["size"], "y": float(y), "z": z},
+                f"longitudinal_bars.{n}", mirror_start=1 if model != "full" else 0)
     st = spec["stirrups"]
-    ac, a_st = st["axis_cover"], bar_area(st["size"])
+    ac = st["axis_cover"]
     ys, zs = b / 2 - ac, (ac, d - ac)
     xs = np.arange(st["first"], x_end + 1e-12, st["spacing"])
     xs = np.concatenate([-xs[::-1], xs]) if model == "full" else xs
@@ -177,10 +182,17 @@ def build_specimen(spec, materials, spacing, model="quarter", h_ratio=1.2):
                 ((ys, zs[1]), (-ys, zs[1])), ((-ys, zs[1]), (-ys, zs[0]))]
         if model == "quarter":
             legs = [((0.0, zs[0]), (ys, zs[0])), ((ys, zs[0]), (ys, zs[1])), ((ys, zs[1]), (0.0, zs[1]))]
+        # the legs of one stirrup are chained (closed in the half and full models); in the
+        # quarter model the first and last legs end at the symmetry plane y = 0
+        first = len(bars)
         for leg, (p, q) in enumerate(legs):
-            pts, ds = _line(np.array([x, *p]), np.array([x, *q]), spacing)
-            add(pts, ds, a_st, STIRRUP_KIND, st["material"], {"name": f"stirrup-{k}-{leg}", "size": st["size"],
-                                                               "y": float(p[0]), "z": float(p[1])})
+            pts, ds = line_points(np.array([x, *p]), np.array([x, *q]), spacing)
+            last = leg == len(legs) - 1
+            add(pts, ds, st["size"], STIRRUP_KIND, st["material"],
+                {"name": f"stirrup-{k}-{leg}", "size": st["size"], "y": float(p[0]), "z": float(p[1])},
+                "stirrups", mirror_start=2 if model == "quarter" and leg == 0 else 0,
+                mirror_end=2 if model == "quarter" and last else 0,
+                closed_to=None if model == "quarter" and last else (first if last else len(bars) + 1))
 
     X = np.concatenate(parts_X)
     vol = np.concatenate(parts_v)

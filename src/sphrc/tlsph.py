@@ -33,6 +33,7 @@ from .kernel import _dwdr
 from .linalg3 import _inv, _matmul, _sym_eigvals
 from .materials import _update_stress
 from .neighbours import _reflect, _sign
+from .state import S_DAMAGE
 
 # Fast-math without reassociation: contraction (FMA), reciprocal and signed-zero freedom only.
 # NaN/Inf still propagate, so an unstable run is detected. Reassociation let LLVM regroup sums
@@ -227,10 +228,13 @@ def _deformation(u, v, offsets, nbr, mirror, G, F, L, J):
 
 
 @njit(cache=True, parallel=True)
-def _stress_update(stress, L, F, J, vol, material, model, params, state, dt, P, e_int):
-    """Constitutive update of every particle, P = J sigma F^-T, and the stress work e_int."""
+def _stress_update(stress, L, F, J, vol, material, model, params, state, dt, active, P, e_int):
+    """Constitutive update of every ``active`` (continuum) particle, P = J sigma F^-T, and the
+    stress work e_int."""
     n = stress.shape[0]
     for i in prange(n):
+        if not active[i]:
+            continue
         m = material[i]
         new = np.empty((3, 3))
         Finv = np.empty((3, 3))
@@ -250,8 +254,10 @@ def _stress_update(stress, L, F, J, vol, material, model, params, state, dt, P, 
 
 @njit(cache=True, parallel=True, fastmath=FASTMATH)
 def _forces(X, x, v, mass, vol, rho0, J, F, P, E, c, offsets, nbr, mirror, w0, Grev, Gsum, planes,
-            h, alpha_hg, av_alpha, av_beta, f_stress, f_hg, f_av):
-    """Pair forces on every particle: stress divergence, hourglass control, viscosity."""
+            h, alpha_hg, hg_scale, av_alpha, av_beta, f_stress, f_hg, f_av):
+    """Pair forces on every particle: stress divergence, hourglass control (its stiffness
+    scaled by hg_scale_i hg_scale_j, i.e. max(1 - d, floor) per particle for damaged concrete,
+    see _damage_scale), viscosity."""
     n = x.shape[0]
     eps_h2 = 0.01 * h * h
     use_av = av_alpha > 0.0 or av_beta > 0.0
@@ -307,7 +313,7 @@ def _forces(X, x, v, mass, vol, rho0, J, F, P, E, c, offsets, nbr, mirror, w0, G
                     + (F[i, 2, 2] + F[j, 2, 2]) * X2 - 2.0 * x2
                 delta = (e0 * x0 + e1 * x1 + e2 * x2) / r
                 R2 = X0 * X0 + X1 * X1 + X2 * X2
-                coef = -0.25 * alpha_hg * vv * w0[k] * (E[i] + E[j]) / R2 * delta / r
+                coef = -0.25 * alpha_hg * hg_scale[i] * hg_scale[j] * vv * w0[k] * (E[i] + E[j]) / R2 * delta / r
                 fh0 += coef * x0
                 fh1 += coef * x1
                 fh2 += coef * x2
@@ -336,11 +342,12 @@ def _forces(X, x, v, mass, vol, rho0, J, F, P, E, c, offsets, nbr, mirror, w0, G
 
 
 @njit(cache=True, parallel=True)
-def _accelerate(mass, f_stress, f_hg, f_av, f_contact, gravity, a):
+def _accelerate(mass, f_stress, f_hg, f_av, f_contact, f_rebar, gravity, a):
     n = mass.shape[0]
     for i in prange(n):
         for k in range(3):
-            a[i, k] = (f_stress[i, k] + f_hg[i, k] + f_av[i, k] + f_contact[i, k]) / mass[i] + gravity[k]
+            a[i, k] = (f_stress[i, k] + f_hg[i, k] + f_av[i, k] + f_contact[i, k] + f_rebar[i, k]) / mass[i] \
+                + gravity[k]
 
 
 @njit(cache=True, parallel=True)
@@ -429,6 +436,15 @@ def _kinetic_energy(mass, v):
     for i in prange(mass.shape[0]):
         e += 0.5 * mass[i] * (v[i, 0] ** 2 + v[i, 1] ** 2 + v[i, 2] ** 2)
     return e
+
+
+@njit(cache=True, parallel=True)
+def _damage_scale(state, active, floor, out):
+    """max(1 - largest damage, floor) of each continuum particle (the hourglass stiffness
+    factor)."""
+    for i in prange(state.shape[0]):
+        d = max(state[i, S_DAMAGE], state[i, S_DAMAGE + 1], state[i, S_DAMAGE + 2])
+        out[i] = max(1.0 - d, floor) if active[i] else 0.0
 
 
 @njit(cache=True, parallel=True)

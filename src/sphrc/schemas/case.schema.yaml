@@ -178,6 +178,36 @@ properties:
       items: {type: number}
       minItems: 3
       maxItems: 3
+  reinforcement:
+    type: array
+    default: []
+    description: "Straight bars embedded in the box: 1-D truss members (uniaxial steel) bonded to the box material by the bond law."
+    items:
+      type: object
+      additionalProperties: false
+      required: [start, end, diameter, material]
+      properties:
+        start: {type: array, items: {type: number}, minItems: 3, maxItems: 3, description: "First end of the bar axis, m."}
+        end: {type: array, items: {type: number}, minItems: 3, maxItems: 3, description: "Second end of the bar axis, m."}
+        diameter: {type: number, exclusiveMinimum: 0, description: "Bar diameter d, m (area pi d^2 / 4 unless given)."}
+        area: {type: number, exclusiveMinimum: 0, description: "Cross-sectional area, m^2 (default pi d^2 / 4)."}
+        material: {type: object, description: "Steel material of the bar (keys as in material, model steel)."}
+  bond:
+    type: object
+    default: {}
+    additionalProperties: false
+    description: "Bond-slip law between reinforcement and concrete (bond.py)."
+    properties:
+      law: {type: string, enum: [fib2010, elastic], default: fib2010, description: "fib Model Code 2010 bond-slip envelope (6.1.1), or elastic: a stiff linear spring (the perfect-bond limit)."}
+      tau_max_factor: {type: number, exclusiveMinimum: 0, default: 2.5, description: "fib2010: tau_max = factor sqrt(f_ck / MPa) MPa (2.5: pull-out failure, good bond, MC2010 Table 6.1-1)."}
+      s1: {type: number, exclusiveMinimum: 0, default: 1.0e-3, description: "fib2010: slip at tau_max, m (MC2010 Table 6.1-1: 1.0 mm)."}
+      s2: {type: number, exclusiveMinimum: 0, default: 2.0e-3, description: "fib2010: end of the tau_max plateau, m (MC2010 Table 6.1-1: 2.0 mm)."}
+      s3: {type: number, exclusiveMinimum: 0, default: 1.0e-2, description: "fib2010: slip where the residual bond stress is reached, m (MC2010: the clear rib spacing; 10 mm ASSUMED)."}
+      alpha: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.4, description: "fib2010: exponent of the rising branch (MC2010 Table 6.1-1: 0.4)."}
+      tau_f_ratio: {type: number, minimum: 0, maximum: 1, default: 0.4, description: "fib2010: residual bond stress / tau_max (MC2010 Table 6.1-1: 0.4)."}
+      initial_slip: {type: number, exclusiveMinimum: 0, default: 1.0e-5, description: "fib2010: slip s0 below which the envelope is linear (its slope is infinite at 0), m; also sets the unloading stiffness."}
+      stiffness: {type: number, exclusiveMinimum: 0, default: 1.0, description: "elastic: bond stiffness k = stiffness E_c / d, Pa/m."}
+      transverse_stiffness: {type: number, exclusiveMinimum: 0, default: 1.0, description: "Transverse spring of a node, factor on E_c ds, N/m (ASSUMED of the order of the concrete's stiffness)."}
   solver:
     type: object
     default: {}
@@ -200,12 +230,23 @@ properties:
         type: string
         enum: [quadratic, linear]
         default: quadratic
-        description: "Gradient weights: quadratic (least-squares fit exact for bending fields, also at free surfaces) or linear (Bonet-Lok kernel-gradient correction)."
+        description: "Gradient weights: quadratic (least-squares fit exact for quadratic fields, i.e. for bending, also at free surfaces; default) or linear (Bonet-Lok kernel-gradient correction, 16 % too soft in bending at 4 particles per depth). Both leave the zero-energy modes of nodal integration to the hourglass control."
       hourglass_coefficient:
         type: number
-        default: 0.0
+        default: 1.0
         minimum: 0
-        description: "Ganzenmueller (2015) hourglass-control coefficient alpha (0: off). Only with gradient_correction: linear, which needs it (about 10); with quadratic weights it is not needed and destabilises the run, so it must be 0."
+        description: "Ganzenmueller (2015) hourglass-control coefficient alpha (0: off), its stiffness scaled per particle by max(1 - d, hourglass_damage_floor) in damaged concrete. 1: with quadratic weights every rough mode of a 14 x 6 x 6 block is then 5.2 times stiffer (w^2) than its first bending mode, against 0.46 without control (tests/test_spectrum.py); 2 would give 7.5 but costs a bar rebounding from a wall 1.6 % of its speed at every resolution (test_contact.py)."
+      hourglass_damage_floor:
+        type: number
+        default: 0.25
+        minimum: 0
+        maximum: 1
+        description: "Smallest factor on a damaged particle's hourglass stiffness, max(1 - d, floor). At 0 a fully cracked particle has no hourglass control left and only the artificial viscosity holds it: in S1616 at 1.2 m and 25 mm the viscosity then took 37 % of the input, at 0.25 about 9 % (ASSUMED numerical choice, see the README)."
+      crack_band_factor:
+        type: number
+        default: 2.0
+        exclusiveMinimum: 0
+        description: "Crack band width of the concrete's softening law / dx. The nodal integration spreads one crack over about two particle layers (a jump between two layers softens both): in the plain-prism tension test this width dissipates G_f per crack at 15 and 10 mm (tests/test_prism.py)."
       contact_stiffness:
         type: number
         default: 1.0
