@@ -85,3 +85,25 @@ def test_generated_particles_round_trip_and_refuse_another_spacing(tmp_path):
     with pytest.raises(ConfigError, match="specimen"):
         load_specimen_model(tmp_path / "p.nc", ROOT / "config" / "specimens" / "S1616.yaml", MATERIALS,
                             0.025, "quarter", 1.2)
+
+
+def test_a_bar_outside_the_section_is_refused_with_its_key():
+    # regression: a bar whose axis lay outside the section used to be dropped without a word
+    spec = load_yaml(ROOT / "config" / "specimens" / "S1616.yaml")
+    spec["longitudinal_bars"][1]["axis_depth"] = 0.3  # a bottom bar 50 mm above the beam
+    with pytest.raises(ConfigError, match=r"'longitudinal_bars.1'.*bottom-1 leaves the modelled part"):
+        build_specimen(spec, MATERIALS, 0.025)
+
+
+def test_stirrup_legs_are_chained_and_bars_mirrored_at_the_symmetry_plane():
+    # the quarter model: a longitudinal bar starts at x = 0 with a mirror element, a stirrup's
+    # three legs are chained and its two end legs meet their images at y = 0
+    model = build_specimen(load_yaml(ROOT / "config" / "specimens" / "S1616.yaml"), MATERIALS, 0.025)
+    lines = model.reinforcement_lines()
+    names = [b["name"] for b in model.bars]
+    bar = lines[names.index("bottom-1")]
+    k = names.index("stirrup-0-0")
+    leg0, leg1, leg2 = lines[k:k + 3]
+    assert bar["mirror_start"] == 1 and bar["closed_to"] is None
+    assert leg0["mirror_start"] == 2 and leg0["closed_to"] == k + 1
+    assert leg1["closed_to"] == k + 2 and leg2["mirror_end"] == 2 and leg2["closed_to"] is None
