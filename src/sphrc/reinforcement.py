@@ -101,7 +101,8 @@ class Members:
 
 def build_members(X, lines, h, planes, mls_stencil, bond, concrete):
     """Members from reinforcement ``lines``: dicts with ``nodes`` (particle indices in order
-    along the line), ``area``, ``diameter``, ``material`` (row), ``closed_to`` (index of a
+    along the line), ``direction`` (unit vector along it), ``area``, ``diameter``,
+    ``segment_length``, ``material`` (row), ``closed_to`` (index of a
     line whose first node follows this line's last node, or None) and ``mirror_start`` /
     ``mirror_end`` (reflection mask of the image beyond the first / last node, 0: none).
 
@@ -134,8 +135,7 @@ def build_members(X, lines, h, planes, mls_stencil, bond, concrete):
             element(idx[-1], lines[ln["closed_to"]]["nodes"][0], 0, ln, seg)
         if ln.get("mirror_end"):
             element(idx[-1], idx[-1], ln["mirror_end"], ln, seg)
-        p0, p1 = X[idx[0]], X[idx[-1]]
-        t = (p1 - p0) / np.linalg.norm(p1 - p0) if len(idx) > 1 else np.asarray(ln["direction"], float)
+        t = np.asarray(ln["direction"], float)
         ds = ln["segment_length"]
         row = bond_parameters(bond, concrete, ln["diameter"])
         for i in idx:

@@ -77,7 +77,8 @@ class Simulation:
             area = bar.get("area", np.pi * bar["diameter"] ** 2 / 4)
             materials.append(check_material(dict(bar["material"]), where=f"reinforcement.{k}.material"))
             lines.append({"nodes": np.arange(len(X), len(X) + len(pts)), "area": area, "diameter": bar["diameter"],
-                          "material": k + 1, "segment_length": ds})
+                          "material": k + 1, "segment_length": ds,
+                          "direction": np.subtract(bar["end"], bar["start"]) / np.linalg.norm(np.subtract(bar["end"], bar["start"]))})
             X = np.concatenate([X, pts])
             vol = np.concatenate([vol, np.full(len(pts), area * ds)])
             rho = np.concatenate([rho, np.full(len(pts), materials[-1]["density"])])

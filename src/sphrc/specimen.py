@@ -84,6 +84,7 @@ class SpecimenModel:
         """The bars and stirrup legs as lines for reinforcement.build_members."""
         return [{"nodes": np.arange(b["first"], b["first"] + b["count"]), "area": b["area"],
                  "diameter": b["diameter"], "material": b["material"], "segment_length": b["segment_length"],
+                 "direction": b["direction"],
                  "mirror_start": b["mirror_start"], "mirror_end": b["mirror_end"], "closed_to": b["closed_to"]}
                 for b in self.bars]
 
@@ -140,7 +141,7 @@ def build_specimen(spec, materials, spacing, model="quarter", h_ratio=1.2):
         [np.zeros(len(Xc), int)], [np.full(len(Xc), -1)]
     bars = []
 
-    def add(points, ds, size, kind, mat_name, info, key, mirror_start=0, mirror_end=0, closed_to=None):
+    def add(points, ds, size, kind, mat_name, info, key, direction, mirror_start=0, mirror_end=0, closed_to=None):
         outside = ~np.all((points >= lo - 1e-12) & (points <= hi + 1e-12), axis=1)
         if outside.any():
             raise ConfigError(f"specimen key '{key}': reinforcement line {info['name']} leaves the "
@@ -149,6 +150,7 @@ def build_specimen(spec, materials, spacing, model="quarter", h_ratio=1.2):
         bars.append({**info, "area": float(area), "diameter": float(bar_diameter(size)), "kind": kind,
                      "material": names.index(mat_name), "length": float(ds * count), "z": float(info["z"]),
                      "segment_length": float(ds), "count": count, "first": int(sum(len(x) for x in parts_X)),
+                     "direction": [float(c) for c in direction / np.linalg.norm(direction)],
                      "mirror_start": mirror_start, "mirror_end": mirror_end, "closed_to": closed_to})
         parts_X.append(points)
         parts_v.append(np.full(count, area * ds))
@@ -171,7 +173,7 @@ def build_specimen(spec, materials, spacing, model="quarter", h_ratio=1.2):
             pts, ds = line_points(np.array([x0, y, z]), np.array([x_end, y, z]), spacing)
             add(pts, ds, layer["size"], BAR_KIND, layer["material"],
                 {"name": f"{layer['face']}-{k}", "size": layer["size"], "y": float(y), "z": z},
-                f"longitudinal_bars.{n}", mirror_start=1 if model != "full" else 0)
+                f"longitudinal_bars.{n}", np.array([1.0, 0.0, 0.0]), mirror_start=1 if model != "full" else 0)
     st = spec["stirrups"]
     ac = st["axis_cover"]
     ys, zs = b / 2 - ac, (ac, d - ac)
@@ -190,7 +192,8 @@ def build_specimen(spec, materials, spacing, model="quarter", h_ratio=1.2):
             last = leg == len(legs) - 1
             add(pts, ds, st["size"], STIRRUP_KIND, st["material"],
                 {"name": f"stirrup-{k}-{leg}", "size": st["size"], "y": float(p[0]), "z": float(p[1])},
-                "stirrups", mirror_start=2 if model == "quarter" and leg == 0 else 0,
+                "stirrups", np.array([0.0, q[0] - p[0], q[1] - p[1]]),
+                mirror_start=2 if model == "quarter" and leg == 0 else 0,
                 mirror_end=2 if model == "quarter" and last else 0,
                 closed_to=None if model == "quarter" and last else (first if last else len(bars) + 1))
 
