@@ -28,7 +28,8 @@ def test_good_case_gets_defaults():
     assert case["solver"]["cfl"] == 0.3
     assert case["solver"]["gradient_correction"] == "quadratic"
     assert case["solver"]["hourglass_coefficient"] == 1.0
-    assert case["solver"]["crack_band_factor"] == 2.5
+    assert case["solver"]["crack_band_factor"] == 2.0
+    assert case["solver"]["hourglass_damage_floor"] == 0.25
     assert case["bond"]["law"] == "fib2010"
     assert case["symmetry"] == {"x": None, "y": None, "z": None}
 
