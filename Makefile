@@ -25,7 +25,9 @@ test: $(STAMP)
 	$(BIN)/python -m pytest -n $(JOBS) --dist loadgroup tests
 
 bench: $(STAMP)
-	$(BIN)/python benchmarks/bench_block.py
+	$(BIN)/sphrc bench --material elastic
+	$(BIN)/sphrc bench --material concrete
+	$(BIN)/sphrc bench --reduced --figure docs/figures/design_chart_S1616.png
 
 lint: $(STAMP)
 	$(BIN)/snakemake --lint

@@ -14,6 +14,7 @@ import pandas as pd
 import pytest
 import xarray as xr
 import yaml
+from numpy.testing import assert_allclose
 
 ROOT = Path(__file__).resolve().parents[1]
 CI_RESULTS = yaml.safe_load((ROOT / "config" / "ci.yaml").read_text())["results_dir"]
@@ -56,10 +57,12 @@ def test_dry_run_lists_expected_jobs(workdir):
     assert out.returncode == 0, out.stderr
     # 2 specimens x 4 drop heights x 2 spacings = 16 runs; particles per specimen and spacing;
     # five study figures (two spacings: with convergence), one damage figure per specimen;
-    # the verification case at two spacings; the material responses
+    # the verification case at two spacings; the material responses; a 2DOF run per specimen
+    # and drop height, their aggregate and a design chart per specimen
     assert job_counts(out.stdout + out.stderr) == {
         "generate_specimen": 4, "prepare_impact": 16, "simulate_impact": 16, "postprocess_run": 16,
         "aggregate_study": 1, "plot_study": 5, "plot_damage": 2, "summarise_study": 1,
+        "reduced_impact": 8, "aggregate_reduced": 1, "design_chart": 2,
         "prepare_case": 2, "simulate_case": 2, "plot_case": 1, "plot_materials": 1, "all": 1}
 
 
@@ -124,9 +127,22 @@ def test_ci_study_figures_and_summary(ci_study):
         assert image.shape[0] > 200 and image.shape[1] > 200 and image.std() > 0.01, name
         assert (figures / f"{name}.pdf").read_bytes()[:4] == b"%PDF"
     assert not (figures / "convergence.png").exists()  # one spacing: no convergence figure
+    for specimen in ("S1616", "S1322"):
+        image = matplotlib.image.imread(ci_study / CI_RESULTS / "figures" / "design" / f"{specimen}.png")
+        assert image.shape[0] > 200 and image.std() > 0.01, specimen
+        with xr.open_dataset(ci_study / CI_RESULTS / "design" / f"{specimen}.nc") as sweep:
+            assert dict(sweep.sizes) == {"drop_mass": 60, "impact_speed": 60}
+            assert (sweep.peak_midspan_displacement > 0).all()
+            # more energy, more deflection: monotonic in speed at every mass
+            assert (sweep.peak_midspan_displacement.diff("impact_speed") > 0).all()
     summary = pd.read_csv(ci_study / CI_RESULTS / "report" / "summary.csv")
     assert len(summary) == 4 and {"peak_displacement_mm", "residual_displacement_mm", "time_to_peak_ms",
-                                  "impact_impulse_Ns", "measured_peak_midspan_displacement_mm"} <= set(summary.columns)
+                                  "impact_impulse_Ns", "measured_peak_midspan_displacement_mm",
+                                  "peak_displacement_2dof_mm", "residual_displacement_2dof_mm"} <= set(summary.columns)
+    with xr.open_dataset(ci_study / CI_RESULTS / "study" / "reduced.nc") as reduced:
+        assert_allclose(summary.peak_displacement_2dof_mm,
+                        [float(reduced.peak_midspan_displacement.sel(specimen=r.specimen, drop_height=r.drop_height_m)) * 1e3
+                         for r in summary.itertuples()])
     text = (ci_study / CI_RESULTS / "report" / "summary.md").read_text()
     assert "## Comparisons without a measured value" in text and "peak_midspan_displacement" in text
 
@@ -148,7 +164,8 @@ def test_adding_a_drop_height_reruns_only_the_new_jobs(ci_study):
     # gathers all runs (aggregate, figures, summary). No specimen or old run is redone.
     assert job_counts(out.stdout + out.stderr) == {
         "prepare_impact": 2, "simulate_impact": 2, "postprocess_run": 2, "aggregate_study": 1,
-        "plot_study": 4, "plot_damage": 2, "summarise_study": 1, "all": 1}
+        "plot_study": 4, "plot_damage": 2, "summarise_study": 1, "reduced_impact": 2, "aggregate_reduced": 1,
+        "design_chart": 2, "all": 1}
 
 
 @pytest.mark.xdist_group("ci_study")

@@ -1,8 +1,10 @@
-"""Benchmark: time steps of a 3-D elastic block of ~20,000 particles striking a rigid wall."""
+"""Benchmarks: time steps of a 3-D elastic block of ~20,000 particles striking a rigid wall, and
+a 10,000-drop 2DOF design sweep."""
 
 import time
 
 import numba
+import numpy as np
 
 from .simulation import Simulation
 
@@ -49,3 +51,31 @@ def run_benchmark(spacing=0.005, seconds=10.0, material="elastic", printer=print
     printer(f"particle-steps/s         {n * rate / 1e6:.2f} million")
     printer(f"pair-interactions/s      {pairs * rate / 1e6:.1f} million (whole time step)")
     return result
+
+
+def run_reduced_benchmark(specimen="config/specimens/S1616.yaml", materials="config/materials.yaml",
+                          cases=10_000, figure=None, printer=print):
+    """Time a 2DOF design sweep of ``cases`` drops (sqrt(cases) masses x speeds) of a specimen,
+    after a compiling warm-up; optionally draw its design chart (no SPH runs or tests on it)."""
+    from .config import load_yaml
+    from .reduced import design_sweep
+    from .specimen import load_specimen
+
+    spec, mats = load_specimen(specimen), load_yaml(materials)["materials"]
+    side = int(round(np.sqrt(cases)))
+    chart = {"mass_range": [0.1, 2.0], "speed_range": [1.0, 10.0]}
+    design_sweep(spec, mats, {}, points=[2, 2], **chart)  # compile
+    t0 = time.perf_counter()
+    ds = design_sweep(spec, mats, {}, points=[side, side], **chart)
+    el = time.perf_counter() - t0
+    printer(f"2DOF sweep               {spec['name']}, {side * side} drops, {numba.get_num_threads()} threads")
+    printer(f"wall time                {el:.2f} s ({side * side / el:.0f} drops/s)")
+    if figure:
+        from .study_plots import plot_design_chart
+        import pandas as pd
+        import xarray as xr
+
+        empty = xr.Dataset(coords={"spacing": [np.nan], "drop_height": []})
+        plot_design_chart(ds, empty, pd.DataFrame(columns=["specimen", "drop_height", "quantity", "si_value"]),
+                          figure, str(figure).rsplit(".", 1)[0] + ".pdf")
+    return {"drops": side * side, "seconds": el}

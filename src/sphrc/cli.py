@@ -1,5 +1,5 @@
-"""Command line: ``sphrc run CASE.yaml -o OUT.nc``, ``sphrc material PATH.yaml -o OUT.nc``,
-``sphrc bench``."""
+"""Command line: ``sphrc run CASE.yaml -o OUT.nc``, ``sphrc reduced CASE.yaml -o OUT.nc``,
+``sphrc specimen``, ``sphrc material PATH.yaml -o OUT.nc``, ``sphrc bench``."""
 
 import argparse
 import sys
@@ -115,10 +115,35 @@ def _material(args):
     return 0
 
 
-def _bench(args):
-    from .bench import run_benchmark
+def _reduced(args):
+    from .config import ConfigError, load_yaml
+    from .output import provenance, write_netcdf
+    from .reduced import run_case
 
-    run_benchmark(spacing=args.spacing, seconds=args.seconds, material=args.material)
+    try:
+        case = load_yaml(args.case)
+        ds = run_case(case)
+    except OSError as err:
+        print(f"sphrc: cannot read {args.case}: {err.strerror}", file=sys.stderr)
+        return 2
+    except ConfigError as err:
+        print(f"sphrc: invalid case {args.case}: {err}", file=sys.stderr)
+        return 2
+    ds.attrs.update(provenance(case, title=f"sphrc 2DOF model: {case.get('name', 'case')}"))
+    write_netcdf(ds, args.output)
+    print(f"sphrc: {case.get('name', 'case')} (2DOF): peak {float(ds.peak_midspan_displacement) * 1e3:.2f} mm at "
+          f"{float(ds.time_to_peak_displacement) * 1e3:.2f} ms, residual "
+          f"{float(ds.residual_midspan_displacement) * 1e3:.2f} mm, peak force {float(ds.peak_impact_force) / 1e3:.1f} kN")
+    return 0
+
+
+def _bench(args):
+    from .bench import run_benchmark, run_reduced_benchmark
+
+    if args.reduced:
+        run_reduced_benchmark(cases=args.cases, figure=args.figure)
+    else:
+        run_benchmark(spacing=args.spacing, seconds=args.seconds, material=args.material)
     return 0
 
 
@@ -142,6 +167,10 @@ def main(argv=None):
                     help="resume even from a checkpoint of a different config or code version")
     ck.add_argument("--keep-checkpoints", action="store_true", help="keep the checkpoints of a completed run")
     run.set_defaults(func=_run)
+    red = sub.add_parser("reduced", help="run the 2DOF model (weight + equivalent beam) of an impact case")
+    red.add_argument("case", help="impact case YAML file (as for run; its 'reduced' section holds the options)")
+    red.add_argument("-o", "--output", required=True, help="output netCDF file")
+    red.set_defaults(func=_reduced)
     spc = sub.add_parser("specimen", help="generate a specimen's particles, print a summary, draw the layout")
     spc.add_argument("specimen", help="specimen YAML file")
     spc.add_argument("-o", "--output", required=True, help="output netCDF file of the particles")
@@ -161,6 +190,9 @@ def main(argv=None):
     bench.add_argument("--seconds", type=float, default=10.0, help="timed wall-clock seconds")
     bench.add_argument("--material", choices=["elastic", "concrete"], default="elastic",
                        help="material of the block")
+    bench.add_argument("--reduced", action="store_true", help="time a 2DOF design sweep of S1616 instead")
+    bench.add_argument("--cases", type=int, default=10_000, help="drops of the 2DOF sweep")
+    bench.add_argument("--figure", help="with --reduced: draw the sweep's design chart (PNG)")
     bench.set_defaults(func=_bench)
     args = parser.parse_args(argv)
     if args.threads:

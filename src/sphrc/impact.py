@@ -1,9 +1,9 @@
 """The drop-weight test: a specimen model, the striker, the supports and their measurements.
 
 The striker is a rigid body with a hemispherical tip (radius from the specimen) that starts
-``gap`` above the beam's top face at mid-span with v = sqrt(2 g H) downwards; in a quarter
-(half) model it carries a quarter (half) of the mass. Under ``displacement_control`` it
-moves down at a constant speed instead (quasi-static bending). Supports are rigid cylinders along y
+``gap`` above the beam's top face at mid-span with v = sqrt(2 g H) downwards (or the measured
+``impact_speed``); in a quarter (half) model it carries a quarter (half) of the mass. Under
+``displacement_control`` it moves down at a constant speed instead (quasi-static bending). Supports are rigid cylinders along y
 under the beam at x = +-span/2 (penalty contact, optional friction); with uplift restraint a
 second cylinder touches the top face above each support. Gravity acts on everything.
 
@@ -46,6 +46,16 @@ def load_impact_case(path_or_dict):
     return c
 
 
+def impact_speed(case):
+    """Striker speed at impact of a validated case: ``impact_speed`` if given (a measured
+    value), else sqrt(2 |g| H) (loading: drop), else the displacement-control speed."""
+    if case["loading"] != "drop":
+        return float(case["loading_velocity"])
+    if "impact_speed" in case:
+        return float(case["impact_speed"])
+    return float(np.sqrt(2 * np.linalg.norm(case["gravity"]) * case["drop_height"]))
+
+
 class ImpactSimulation(Simulation):
     """A drop-weight run built from an impact case (schemas/impact.schema.yaml)."""
 
@@ -65,7 +75,7 @@ class ImpactSimulation(Simulation):
         d, span = spec["depth"], spec["span"]
         st, sup = spec["striker"], spec["supports"]
         drop = c["loading"] == "drop"
-        self.impact_speed = float(np.sqrt(2 * 9.81 * c["drop_height"])) if drop else c["loading_velocity"]
+        self.impact_speed = impact_speed(c)
         # the top particles (centres at d - dx/2, radius dx/2) touch the tip at R + dx/2
         tip = [0.0, 0.0, d + st["tip_radius"] + c["gap"]]
         rigid = [RigidSphere("striker", tip, st["tip_radius"], st["mass"] / self.factor,
@@ -84,7 +94,8 @@ class ImpactSimulation(Simulation):
                         load_schema("case")["properties"]["bond"])
         self._setup(particles, model.materials, model.planes, rigid, probes, model.reinforcement_lines(), bond)
         inelastic = [m["model"] for m in model.materials] == ["concrete"] + ["steel"] * (len(model.materials) - 1)
-        self.estimate = rigid_plastic_estimate(spec, materials, c.get("drop_height", 0.0)) if inelastic else None
+        self.estimate = (rigid_plastic_estimate(spec, materials, c.get("drop_height", 0.0), float(np.linalg.norm(c["gravity"])))
+                         if inelastic else None)
         self.snapshot_times = sorted(c["snapshots"])
         self.snapshots = []
 

@@ -33,6 +33,7 @@ def run_case(study, specimen_file, drop_height, spacing, materials_file, name, p
         "spacing": float(spacing),
         "snapshots": list(study["snapshots"]),
         "solver": dict(study["solver"]),
+        "reduced": dict(study.get("reduced", {})),
         "time": {"end": float(study["end_time"]), "output_interval": float(study["output_interval"])},
     }
     if particles is not None:
@@ -218,30 +219,41 @@ COMPARED = [("peak_midspan_displacement", "mm", 1e3), ("residual_midspan_displac
             ("peak_support_reaction", "kN", 1e-3), ("impact_impulse", "N s", 1.0), ("impact_speed", "m/s", 1.0)]
 
 
-def summary_table(study, measurements):
+def summary_table(study, measurements, reduced=None):
     """One row per run with its measurements (``SUMMARY`` columns), and one row per compared
     quantity and run: simulated, measured (NaN where the experiment has no value), relative
-    difference and source. Returns (runs, comparisons) DataFrames."""
+    difference and source; with ``reduced`` (reduced.aggregate) the 2DOF value of the same
+    drop and its difference from the measured value beside them. Returns (runs, comparisons)
+    DataFrames."""
     import pandas as pd
 
     rows, comparisons = [], []
     for sp in study.specimen.values:
         for h in study.drop_height.values:
+            two = reduced.sel(specimen=sp, drop_height=h) if reduced is not None else None
             for dx in study.spacing.values:
                 run = study.sel(specimen=sp, drop_height=h, spacing=dx)
                 key = {"specimen": str(sp), "drop_height_m": float(h), "spacing_mm": float(dx) * 1e3}
                 row = {**key, "complete": bool(run.complete), "peak_reached": bool(run.peak_reached)}
                 for var, col, scale in SUMMARY:
                     row[col] = float(run[var]) * scale
+                if two is not None:
+                    row.update(peak_displacement_2dof_mm=float(two.peak_midspan_displacement) * 1e3,
+                               residual_displacement_2dof_mm=float(two.residual_midspan_displacement) * 1e3,
+                               peak_impact_force_2dof_kN=float(two.peak_impact_force) * 1e-3)
                 row.update(particles=int(run.particles), steps=int(run.steps), wall_time_s=float(run.wall_time),
                            particle_steps_per_s=float(run.particles * run.steps / run.wall_time))
                 missing = []
                 for var, unit, scale in COMPARED:
                     value, source = measured(measurements, str(sp), float(h), var)
                     sim = float(run[var]) * scale
+                    row_2dof = {}
+                    if two is not None:
+                        v2 = float(two[var]) * scale if var in two else np.nan
+                        row_2dof = {"2dof": v2, "2dof_difference_percent": 100 * (v2 / (value * scale) - 1)}
                     comparisons.append({**key, "quantity": var, "unit": unit, "simulated": sim,
                                         "measured": value * scale, "difference_percent": 100 * (sim / (value * scale) - 1),
-                                        "source": source or ""})
+                                        **row_2dof, "source": source or ""})
                     if source is None:
                         missing.append(var)
                 row["no_measured_value"] = ", ".join(missing)

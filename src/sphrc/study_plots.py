@@ -88,9 +88,10 @@ def plot_force_histories(ds, histories, png, pdf):
         _save(fig, png, pdf)
 
 
-def plot_peaks(ds, measurements, png, pdf):
+def plot_peaks(ds, measurements, png, pdf, reduced=None):
     """Peak and residual mid-span deflection against drop height: simulation at every spacing,
-    the rigid-plastic estimate m g H / P_collapse, and measured values where they exist."""
+    the rigid-plastic estimate m g H / P_collapse, the 2DOF model (``reduced``) and measured
+    values where they exist."""
     with plt.rc_context(STYLE):
         fig, ax = _panels(ds, height=3.6)
         spacings = sorted(ds.spacing.values, reverse=True)
@@ -109,6 +110,11 @@ def plot_peaks(ds, measurements, png, pdf):
                            mec="C0", ms=4, label="still rising at the end (lower bound)" if k == 0 else None)
             rp = ds.rigid_plastic_deflection.sel(specimen=sp).isel(spacing=0)
             a.plot(H, rp * 1e3, ":", color="k", label="rigid-plastic estimate m g H / P")
+            if reduced is not None:
+                two = reduced.sel(specimen=sp, drop_height=H)
+                a.plot(H, two.peak_midspan_displacement * 1e3, "^-.", color="C2", label="peak, 2DOF")
+                a.plot(H, two.residual_midspan_displacement * 1e3, "v-.", color="C2", mfc="none",
+                       label="residual, 2DOF")
             missing = []
             for var, marker, name in [("peak_midspan_displacement", "o", "peak"),
                                       ("residual_midspan_displacement", "s", "residual")]:
@@ -250,4 +256,41 @@ def plot_convergence(ds, png, pdf):
             ax[1, col].set(xlabel="time (ms)", ylabel="mid-span displacement (mm)",
                            title=f"{sp}, H = {float(top.drop_height):g} m: history at each spacing")
             ax[1, col].legend(fontsize=7)
+        _save(fig, png, pdf)
+
+
+def plot_design_chart(sweep, study, measurements, png, pdf):
+    """2DOF contours of peak mid-span deflection and support rotation over drop mass x impact
+    speed (``reduced.design_sweep``), with the study's SPH runs (finest spacing, their peak in
+    mm) and the measured tests of the specimen marked."""
+    sp = str(sweep.attrs["specimen"])
+    fine = _finest(study)
+    tests = measurements[(measurements.specimen == sp) & measurements.si_value.notna()]
+    marks = []
+    for h in sorted(set(tests.drop_height.astype(float))):
+        m, v = measured(tests, sp, h, "drop_mass")[0], measured(tests, sp, h, "impact_speed")[0]
+        if np.isfinite(m) and np.isfinite(v):
+            marks.append((m, v, measured(tests, sp, h, "peak_midspan_displacement")[0]))
+    M, V = sweep.drop_mass.values, sweep.impact_speed.values
+    with plt.rc_context(STYLE):
+        fig, ax = plt.subplots(1, 2, figsize=(9.2, 3.8), constrained_layout=True)
+        for a, (var, scale, unit) in zip(ax, [("peak_midspan_displacement", 1e3, "mm"),
+                                              ("support_rotation", 1.0, "degree")]):
+            cs = a.contour(M, V, sweep[var].values.T * scale, levels=10, colors="C0", linewidths=0.8)
+            a.clabel(cs, fontsize=6, fmt="%g")
+            mass = float(sweep.attrs.get("striker_mass_kg", np.nan))
+            for h in fine.drop_height.values:
+                run = fine.sel(drop_height=h)
+                a.plot(mass if np.isfinite(mass) else np.nan, float(run.impact_speed), "s", color="C3", ms=4)
+                a.annotate(f"SPH {float(run.peak_midspan_displacement) * 1e3:.1f} mm", (mass, float(run.impact_speed)),
+                           fontsize=6, color="C3", xytext=(4, 2), textcoords="offset points")
+            for m, v, peak in marks:
+                a.plot(m, v, **EXPERIMENT)
+                a.annotate(f"test {peak * 1e3:.1f} mm" if np.isfinite(peak) else "test (no measured peak)", (m, v),
+                           fontsize=6, xytext=(4, -8), textcoords="offset points")
+            a.set(xlabel="drop mass (kg)", ylabel="impact speed (m/s)",
+                  title=f"{sp}: 2DOF {'peak deflection' if unit == 'mm' else 'support rotation'} ({unit})")
+        ax[0].plot([], [], "s", color="C3", ms=4, label=f"SPH runs (dx = {float(fine.spacing) * 1e3:g} mm)")
+        ax[0].plot([], [], **EXPERIMENT, label="tests")
+        ax[0].legend(fontsize=7, loc="upper right")
         _save(fig, png, pdf)

@@ -74,7 +74,8 @@ def study_figures():
     names += [f"damage_{s}" for s in SPECIMENS]
     if len(SPACINGS) > 1:
         names.append("convergence")
-    return expand(f"{RESULTS}/figures/study/{{name}}.{{ext}}", name=names, ext=["png", "pdf"])
+    return (expand(f"{RESULTS}/figures/study/{{name}}.{{ext}}", name=names, ext=["png", "pdf"])
+            + expand(f"{RESULTS}/figures/design/{{specimen}}.{{ext}}", specimen=list(SPECIMENS), ext=["png", "pdf"]))
 
 
 wildcard_constraints:

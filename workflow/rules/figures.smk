@@ -6,6 +6,7 @@ rule plot_study:
         "Study figure {wildcards.figure}"
     input:
         study=f"{RESULTS}/study/histories.nc",
+        reduced=f"{RESULTS}/study/reduced.nc",
         measurements=EXPERIMENTS["measurements"],
         histories=EXPERIMENTS["histories"],
     output:

@@ -6,6 +6,7 @@ rule summarise_study:
         "Summary of the study against the experiment"
     input:
         study=f"{RESULTS}/study/histories.nc",
+        reduced=f"{RESULTS}/study/reduced.nc",
         measurements=EXPERIMENTS["measurements"],
     output:
         csv=report(f"{RESULTS}/report/summary.csv", caption="../report/summary.rst", category="Summary"),

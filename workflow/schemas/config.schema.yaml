@@ -50,6 +50,37 @@ properties:
         type: object
         default: {}
         description: "Solver settings of every run (cfl, artificial_viscosity, contact_stiffness, ...; see src/sphrc/schemas/case.schema.yaml)."
+      reduced:
+        type: object
+        default: {}
+        description: "Options of the 2DOF model run beside every SPH run (mass_factor, crushing_pressure_factor, strain_rate_effect, ...; see src/sphrc/schemas/reduced.schema.yaml)."
+  design_chart:
+    type: object
+    default: {}
+    description: "The 2DOF design chart of each specimen: peak deflection and support rotation over drop mass x impact speed."
+    additionalProperties: false
+    properties:
+      mass_range:
+        type: array
+        items: {type: number, exclusiveMinimum: 0}
+        minItems: 2
+        maxItems: 2
+        default: [0.1, 2.0]
+        description: "Smallest and largest drop mass as multiples of the specimen's striker mass."
+      speed_range:
+        type: array
+        items: {type: number, exclusiveMinimum: 0}
+        minItems: 2
+        maxItems: 2
+        default: [1.0, 10.0]
+        description: "Smallest and largest impact speed, m/s."
+      points:
+        type: array
+        items: {type: integer, minimum: 2}
+        minItems: 2
+        maxItems: 2
+        default: [60, 60]
+        description: "Grid points along mass and speed (their product is the number of 2DOF runs)."
   results_dir: {type: string, default: results, description: "Directory of every output of the study: specimens, cases, runs, study netCDF, figures, report, logs and benchmarks. Give each study its own."}
   specimen_dir: {type: string, default: config/specimens, description: "Directory of the specimen files."}
   materials_file: {type: string, default: config/materials.yaml, description: "Materials file (materials + provenance) the specimens name."}

@@ -16,7 +16,8 @@ with xr.open_dataset(snakemake.input.study) as ds:
     elif figure == "force_histories":
         study_plots.plot_force_histories(ds, load_histories(snakemake.input.histories), *out)
     elif figure == "peaks":
-        study_plots.plot_peaks(ds, load_measurements(snakemake.input.measurements), *out)
+        with xr.open_dataset(snakemake.input.reduced) as reduced:
+            study_plots.plot_peaks(ds, load_measurements(snakemake.input.measurements), *out, reduced=reduced)
     elif figure == "energy_budget":
         study_plots.plot_energy_budget(ds, *out)
     else:
