@@ -7,7 +7,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-stamp
 JOBS ?= 2
 
-.PHONY: study report test bench lint clean clean-cache
+.PHONY: study validation report test bench lint clean clean-cache
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -17,6 +17,9 @@ $(STAMP): pyproject.toml
 
 study: $(STAMP)
 	$(BIN)/snakemake --profile workflow/profiles/default
+
+validation: $(STAMP)
+	$(BIN)/snakemake --profile workflow/profiles/default --configfile config/config.yaml config/validation.yaml
 
 report: $(STAMP)
 	$(BIN)/snakemake --profile workflow/profiles/default --report results/report/report.html

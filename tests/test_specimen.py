@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from sphrc.config import ConfigError, load_yaml
-from sphrc.rebar import bar_area
+from sphrc.rebar import JIS_BARS
 from sphrc.specimen import BAR_KIND, build_specimen, load_specimen
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -30,7 +30,7 @@ def test_bar_area_position_and_mass(name, dx):
         sel = m.bar == b_id
         if b["kind"] == BAR_KIND:
             layer = layers[b["name"].split("-")[0]]
-            assert abs(m.vol[sel].sum() / bar_length / bar_area(layer["size"]) - 1) < 0.02
+            assert abs(m.vol[sel].sum() / bar_length / JIS_BARS[layer["size"]][1] - 1) < 0.02
             z = spec["depth"] - layer["axis_depth"] if layer["face"] == "top" else layer["axis_depth"]
             y = spec["width"] / 2 - layer["side_axis"]
             assert np.abs(m.X[sel, 2] - z).max() < dx / 4 and np.abs(m.X[sel, 1] - y).max() < dx / 4
@@ -41,7 +41,7 @@ def test_bar_area_position_and_mass(name, dx):
             hoops[hoop] = hoops.get(hoop, 0.0) + m.vol[sel].sum()
     assert hoops
     for v in hoops.values():  # each hoop's steel: A x (half) perimeter
-        assert abs(v / (bar_area(st["size"]) * half_hoop) - 1) < 0.02
+        assert abs(v / (JIS_BARS[st["size"]][1] * half_hoop) - 1) < 0.02
     assert abs(m.mass.sum() / m.nominal_mass() - 1) < 0.01
     assert (m.vol > 0).all()
 

@@ -35,13 +35,17 @@ def _plane_contact(x, E, spacing, point, normal, kappa, f_contact):
 
 
 @njit(cache=True, parallel=True)
-def _round_contact(x, v, E, spacing, point, axis, radius, kappa, mu, v_slip, f_contact):
+def _round_contact(x, v, E, spacing, point, axis, radius, rim, kappa, mu, v_slip, f_contact):
     """Penalty contact with a rigid cylinder (axis through ``point`` along the unit ``axis``)
     or, with ``axis`` = 0, a sphere centred at ``point``; regularised Coulomb friction
     |f_t| = mu f_n tanh(|v_t| / v_slip) against the particle's sliding velocity (a fixed
-    body). Returns the total force on the particles."""
+    body). A sphere with ``rim`` < ``radius`` is the spherical cap of a vertical cylinder of
+    radius ``rim`` (a striker's rounded end): where the nearest point of the sphere would lie
+    outside the cap, the nearest point is on the cap's rim circle. Returns the total force on
+    the particles."""
     n = x.shape[0]
     rp = 0.5 * spacing
+    rim_depth = np.sqrt(max(radius * radius - rim * rim, 0.0))
     fx = 0.0
     fy = 0.0
     fz = 0.0
@@ -55,6 +59,13 @@ def _round_contact(x, v, E, spacing, point, axis, radius, kappa, mu, v_slip, f_c
         d2 -= s * axis[2]
         r = np.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
         pen = radius + rp - r
+        lateral = np.sqrt(d0 * d0 + d1 * d1)
+        if rim < radius and radius * lateral > rim * r:  # beyond the cap: distance to its rim
+            d0 -= rim * d0 / lateral
+            d1 -= rim * d1 / lateral
+            d2 += rim_depth
+            r = np.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
+            pen = rp - r
         if pen > 0.0 and r > 0.0:
             fn = kappa * E[i] * spacing * pen
             n0, n1, n2 = d0 / r, d1 / r, d2 / r
@@ -105,26 +116,27 @@ class RigidCylinder:
 
     def contact(self, particles, E, kappa):
         p = particles
-        return np.array(_round_contact(p.x, p.v, E, p.spacing, self.point, self.axis, self.radius,
+        return np.array(_round_contact(p.x, p.v, E, p.spacing, self.point, self.axis, self.radius, np.inf,
                                        float(kappa), self.friction, self.slip_velocity, p.f_contact))
 
 
 class RigidSphere:
-    """A moving rigid body whose contact surface is a sphere (the striker's hemispherical tip);
-    it moves under gravity and the reaction of the contact forces, or, if ``kinematic``, at its
-    constant initial velocity (displacement control)."""
+    """A moving rigid body whose contact surface is a sphere (the striker's hemispherical tip)
+    or, with ``rim`` below ``radius``, the spherical cap of a vertical cylinder of radius
+    ``rim``; it moves under gravity and the reaction of the contact forces, or, if
+    ``kinematic``, at its constant initial velocity (displacement control)."""
 
     moving = True
 
-    def __init__(self, name, center, radius, mass, velocity, kinematic=False):
+    def __init__(self, name, center, radius, mass, velocity, kinematic=False, rim=np.inf):
         self.name = name
         self.kinematic = bool(kinematic)
         self.center = np.asarray(center, float)
-        self.radius, self.mass = float(radius), float(mass)
+        self.radius, self.mass, self.rim = float(radius), float(mass), float(rim)
         self.velocity = np.asarray(velocity, float)
         self.start = self.center.copy()
 
     def contact(self, particles, E, kappa):
         p = particles
         return np.array(_round_contact(p.x, p.v, E, p.spacing, self.center, np.zeros(3),
-                                       self.radius, float(kappa), 0.0, 1.0, p.f_contact))
+                                       self.radius, self.rim, float(kappa), 0.0, 1.0, p.f_contact))

@@ -1,6 +1,7 @@
 """The drop-weight test: a specimen model, the striker, the supports and their measurements.
 
-The striker is a rigid body with a hemispherical tip (radius from the specimen) that starts
+The striker is a rigid body with a rounded tip (a hemisphere, or the spherical cap of a cylinder
+of the striker's diameter; radius from the specimen) that starts
 ``gap`` above the beam's top face at mid-span with v = sqrt(2 g H) downwards (or the measured
 ``impact_speed``); in a quarter (half) model it carries a quarter (half) of the mass. Under
 ``displacement_control`` it moves down at a constant speed instead (quasi-static bending). Supports are rigid cylinders along y
@@ -79,7 +80,8 @@ class ImpactSimulation(Simulation):
         # the top particles (centres at d - dx/2, radius dx/2) touch the tip at R + dx/2
         tip = [0.0, 0.0, d + st["tip_radius"] + c["gap"]]
         rigid = [RigidSphere("striker", tip, st["tip_radius"], st["mass"] / self.factor,
-                             [0.0, 0.0, -self.impact_speed], kinematic=not drop)]
+                             [0.0, 0.0, -self.impact_speed], kinematic=not drop,
+                             rim=st.get("diameter", 2 * st["tip_radius"]) / 2)]
         xs = [span / 2] if c["model"] != "full" else [-span / 2, span / 2]
         for k, x in enumerate(xs):
             rigid.append(RigidCylinder(f"support-{k}", [x, 0.0, -sup["radius"]], [0, 1, 0],

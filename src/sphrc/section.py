@@ -104,14 +104,15 @@ def specimen_section(spec, materials):
     """The section of a validated specimen with its materials (config/materials.yaml), compressed
     at the top face (sagging under the striker)."""
     from .config import check_material
-    from .rebar import bar_area
+    from .rebar import bar_section
 
     conc = check_material(dict(materials[spec["concrete"]]))
     layers = []
-    for layer in spec["longitudinal_bars"]:
-        steel = check_material(dict(materials[layer.get("material", layer["size"])]))
+    for n, layer in enumerate(spec["longitudinal_bars"]):
+        steel = check_material(dict(materials[layer.get("material", layer.get("size"))]))
         depth = layer["axis_depth"] if layer["face"] == "top" else spec["depth"] - layer["axis_depth"]
-        layers.append(BarLayer(layer["count"] * bar_area(layer["size"]), depth, steel["yield_strength"],
+        area = bar_section(layer, f"longitudinal_bars.{n}")[2]
+        layers.append(BarLayer(layer["count"] * area, depth, steel["yield_strength"],
                                steel["youngs_modulus"], steel["hardening_modulus"]))
     return Section(spec["width"], spec["depth"], conc["compressive_strength"], conc["tensile_strength"],
                    conc["youngs_modulus"], layers)

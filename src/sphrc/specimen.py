@@ -21,7 +21,7 @@ import yaml
 from .config import ConfigError, check_material, load_schema, load_yaml, validate
 from .neighbours import build_neighbours
 from .particles import line_points
-from .rebar import bar_area, bar_diameter
+from .rebar import bar_section
 
 MODELS = ("quarter", "half", "full")
 CONCRETE_KIND, BAR_KIND, STIRRUP_KIND = 0, 1, 2
@@ -34,15 +34,26 @@ def load_specimen(path_or_dict):
     if spec["span"] >= spec["length"]:
         raise ConfigError(f"config key 'span' = {spec['span']} is not allowed: must be below "
                           f"length = {spec['length']}")
+    entries = [(f"longitudinal_bars.{n}", layer) for n, layer in enumerate(spec["longitudinal_bars"])]
+    if "stirrups" in spec:
+        entries.append(("stirrups", spec["stirrups"]))
+        spec["stirrups"].setdefault("first", spec["stirrups"]["spacing"] / 2)
+    for key, entry in entries:
+        bar_section(entry, key)
+        if "material" not in entry:
+            if "size" not in entry:
+                raise ConfigError(f"config section '{key}' lacks 'material': a bar given by its diameter "
+                                  "names its steel")
+            entry["material"] = entry["size"]
     for n, layer in enumerate(spec["longitudinal_bars"]):
         layer.setdefault("side_axis", layer["axis_depth"])
-        layer.setdefault("material", layer["size"])
         if layer["count"] > 1 and 2 * layer["side_axis"] >= spec["width"]:
             raise ConfigError(f"config key 'longitudinal_bars.{n}.side_axis' = {layer['side_axis']} "
                               f"is not allowed: must be below width / 2 = {spec['width'] / 2}")
-    st = spec["stirrups"]
-    st.setdefault("material", st["size"])
-    st.setdefault("first", st["spacing"] / 2)
+    st = spec["striker"]
+    if st.get("diameter", 0.0) > 2 * st["tip_radius"]:
+        raise ConfigError(f"config key 'striker.diameter' = {st['diameter']} is not allowed: a spherical "
+                          f"cap of radius {st['tip_radius']} is at most {2 * st['tip_radius']} wide")
     return spec
 
 
@@ -141,13 +152,14 @@ def build_specimen(spec, materials, spacing, model="quarter", h_ratio=1.2):
         [np.zeros(len(Xc), int)], [np.full(len(Xc), -1)]
     bars = []
 
-    def add(points, ds, size, kind, mat_name, info, key, direction, mirror_start=0, mirror_end=0, closed_to=None):
+    def add(points, ds, entry, kind, info, key, direction, mirror_start=0, mirror_end=0, closed_to=None):
         outside = ~np.all((points >= lo - 1e-12) & (points <= hi + 1e-12), axis=1)
         if outside.any():
             raise ConfigError(f"specimen key '{key}': reinforcement line {info['name']} leaves the "
                               f"modelled part of the beam at {points[outside][0].tolist()} m")
-        area, count = bar_area(size), len(points)
-        bars.append({**info, "area": float(area), "diameter": float(bar_diameter(size)), "kind": kind,
+        size, diameter, area = bar_section(entry, key)
+        mat_name, count = entry["material"], len(points)
+        bars.append({**info, "size": size, "area": float(area), "diameter": float(diameter), "kind": kind,
                      "material": names.index(mat_name), "length": float(ds * count), "z": float(info["z"]),
                      "segment_length": float(ds), "count": count, "first": int(sum(len(x) for x in parts_X)),
                      "direction": [float(c) for c in direction / np.linalg.norm(direction)],
@@ -171,13 +183,12 @@ def build_specimen(spec, materials, spacing, model="quarter", h_ratio=1.2):
             if model == "quarter" and y < 0:
                 continue
             pts, ds = line_points(np.array([x0, y, z]), np.array([x_end, y, z]), spacing)
-            add(pts, ds, layer["size"], BAR_KIND, layer["material"],
-                {"name": f"{layer['face']}-{k}", "size": layer["size"], "y": float(y), "z": z},
+            add(pts, ds, layer, BAR_KIND, {"name": f"{layer['face']}-{k}", "y": float(y), "z": z},
                 f"longitudinal_bars.{n}", np.array([1.0, 0.0, 0.0]), mirror_start=1 if model != "full" else 0)
-    st = spec["stirrups"]
+    st = spec.get("stirrups", {"axis_cover": 0.0, "first": 1.0, "spacing": 1.0})
     ac = st["axis_cover"]
     ys, zs = b / 2 - ac, (ac, d - ac)
-    xs = np.arange(st["first"], x_end + 1e-12, st["spacing"])
+    xs = np.arange(st["first"], x_end + 1e-12, st["spacing"]) if "stirrups" in spec else np.zeros(0)
     xs = np.concatenate([-xs[::-1], xs]) if model == "full" else xs
     for k, x in enumerate(xs):
         legs = [((-ys, zs[0]), (ys, zs[0])), ((ys, zs[0]), (ys, zs[1])),
@@ -190,8 +201,7 @@ def build_specimen(spec, materials, spacing, model="quarter", h_ratio=1.2):
         for leg, (p, q) in enumerate(legs):
             pts, ds = line_points(np.array([x, *p]), np.array([x, *q]), spacing)
             last = leg == len(legs) - 1
-            add(pts, ds, st["size"], STIRRUP_KIND, st["material"],
-                {"name": f"stirrup-{k}-{leg}", "size": st["size"], "y": float(p[0]), "z": float(p[1])},
+            add(pts, ds, st, STIRRUP_KIND, {"name": f"stirrup-{k}-{leg}", "y": float(p[0]), "z": float(p[1])},
                 "stirrups", np.array([0.0, q[0] - p[0], q[1] - p[1]]),
                 mirror_start=2 if model == "quarter" and leg == 0 else 0,
                 mirror_end=2 if model == "quarter" and last else 0,
@@ -208,7 +218,8 @@ def build_specimen(spec, materials, spacing, model="quarter", h_ratio=1.2):
 def _specimen_materials(spec, materials, spacing):
     """Names and validated dicts of the specimen's materials: concrete first, then the steels."""
     names = [spec["concrete"]]
-    steels = [layer["material"] for layer in spec["longitudinal_bars"]] + [spec["stirrups"]["material"]]
+    steels = [layer["material"] for layer in spec["longitudinal_bars"]]
+    steels += [spec["stirrups"]["material"]] if "stirrups" in spec else []
     for name in steels:
         if name not in names:
             names.append(name)

@@ -22,8 +22,9 @@ def label(value, unit):
     return f"{value * 1e3:g}mm" if unit == "mm" else f"{value:g}{unit}"
 
 
-def run_case(study, specimen_file, drop_height, spacing, materials_file, name, particles=None):
-    """The impact case (schemas/impact.schema.yaml) of one run of the study."""
+def run_case(study, specimen_file, drop_height, spacing, materials_file, name, particles=None, impact_speed=None):
+    """The impact case (schemas/impact.schema.yaml) of one run of the study; ``impact_speed``
+    (m/s) replaces sqrt(2 g H) (a measured speed)."""
     case = {
         "name": name,
         "specimen": str(specimen_file),
@@ -38,6 +39,8 @@ def run_case(study, specimen_file, drop_height, spacing, materials_file, name, p
     }
     if particles is not None:
         case["particles"] = str(particles)
+    if impact_speed is not None:
+        case["impact_speed"] = float(impact_speed)
     return case
 
 
@@ -194,13 +197,28 @@ def load_histories(path):
     return df
 
 
+def _rows(df, specimen, drop_height, quantity):
+    return df[(df.specimen == specimen) & np.isclose(df.drop_height.astype(float), drop_height)
+              & (df.quantity == quantity) & df.si_value.notna()]
+
+
 def measured(df, specimen, drop_height, quantity):
-    """The measured SI value and its source, or (NaN, None) when no value exists."""
-    sel = df[(df.specimen == specimen) & np.isclose(df.drop_height.astype(float), drop_height)
-             & (df.quantity == quantity) & df.si_value.notna()]
+    """The measured SI value and its source, or (NaN, None) when no value exists. With an
+    optional ``sample`` column (one row per specimen tested), the row of sample ``mean``."""
+    sel = _rows(df, specimen, drop_height, quantity)
+    if "sample" in df.columns and (sel["sample"].astype(str) == "mean").any():
+        sel = sel[sel["sample"].astype(str) == "mean"]
     if sel.empty:
         return np.nan, None
     return float(sel.si_value.iloc[0]), str(sel.source.iloc[0])
+
+
+def measured_samples(df, specimen, drop_height, quantity):
+    """SI values of the single specimens tested (rows whose ``sample`` is not ``mean``)."""
+    if "sample" not in df.columns:
+        return np.zeros(0)
+    sel = _rows(df, specimen, drop_height, quantity)
+    return sel.si_value[sel["sample"].astype(str) != "mean"].to_numpy(float)
 
 
 # --- summary -----------------------------------------------------------------------------------

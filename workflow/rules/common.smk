@@ -4,7 +4,7 @@ from pathlib import Path
 
 from sphrc.config import ConfigError, load_yaml, validate
 from sphrc.impact import load_impact_case
-from sphrc.study import estimate_cost, label, load_histories, load_measurements, run_case
+from sphrc.study import estimate_cost, label, load_histories, load_measurements, measured, run_case
 
 validate(config, load_yaml(workflow.source_path("../schemas/config.schema.yaml")))
 STUDY = config["study"]
@@ -27,16 +27,28 @@ MATERIALS = load_yaml(config["materials_file"])["materials"]
 for key, path in EXPERIMENTS.items():
     if Path(path).is_file():
         (load_measurements if key == "measurements" else load_histories)(path)
+MEASURED = load_measurements(EXPERIMENTS["measurements"]) if Path(EXPERIMENTS["measurements"]).is_file() else None
 
 
 def run_name(specimen, height, dx):
     return f"{specimen}-H{height}-dx{dx}"
 
 
+def measured_speed(specimen, height):
+    """The measured impact speed of a run (study.impact_speed: measured), else None."""
+    if STUDY["impact_speed"] != "measured":
+        return None
+    speed = measured(MEASURED, specimen, HEIGHTS[height], "impact_speed")[0] if MEASURED is not None else float("nan")
+    if not speed == speed:  # NaN: no such row
+        raise ConfigError(f"config key 'study.impact_speed' = 'measured' is not allowed for {specimen} at "
+                          f"H = {HEIGHTS[height]} m: {EXPERIMENTS['measurements']} has no impact_speed for it")
+    return speed
+
+
 def impact_case(specimen, height, dx, particles=None):
     """The case of one run (see sphrc.study.run_case)."""
     return run_case(STUDY, SPECIMENS[specimen], HEIGHTS[height], SPACINGS[dx], config["materials_file"],
-                    run_name(specimen, height, dx), particles)
+                    run_name(specimen, height, dx), particles, measured_speed(specimen, height))
 
 
 RUNS = [(s, h, dx) for s in SPECIMENS for h in HEIGHTS for dx in SPACINGS]

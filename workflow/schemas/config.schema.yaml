@@ -38,6 +38,11 @@ properties:
         enum: [quarter, half, full]
         default: quarter
         description: "Modelled part of the beam (symmetry planes x = 0 and y = 0 for quarter)."
+      impact_speed:
+        type: string
+        enum: [free_fall, measured]
+        default: free_fall
+        description: "Striker speed at impact: free_fall sqrt(2 g H), or measured (the impact_speed row of the experiments' measurements for the specimen and drop height)."
       end_time: {type: number, exclusiveMinimum: 0, default: 0.04, description: "Simulated time of every run, s."}
       output_interval: {type: number, exclusiveMinimum: 0, default: 1.0e-4, description: "Interval of the recorded histories and of the study's common time grid, s."}
       residual_window: {type: number, exclusiveMinimum: 0, default: 0.01, description: "The residual displacement is the mean mid-span deflection over this last part of the run, s."}

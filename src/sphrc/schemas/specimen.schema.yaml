@@ -3,7 +3,7 @@ title: sphrc RC beam specimen
 description: "A simply supported RC beam for the drop-weight test. Coordinates: x along the beam from mid-span, y across the width from the mid-plane, z up from the bottom face. SI units."
 type: object
 additionalProperties: false
-required: [name, length, span, depth, width, longitudinal_bars, stirrups, supports, striker]
+required: [name, length, span, depth, width, longitudinal_bars, supports, striker]
 properties:
   name: {type: string, description: "Specimen name, e.g. S1616."}
   length: {type: number, exclusiveMinimum: 0, description: "Overall beam length, m."}
@@ -23,22 +23,24 @@ properties:
     items:
       type: object
       additionalProperties: false
-      required: [face, count, size, axis_depth]
+      required: [face, count, axis_depth]
       properties:
         face: {type: string, enum: [top, bottom], description: "Face the layer is near."}
         count: {type: integer, minimum: 1, description: "Number of bars in the layer."}
-        size: {type: string, enum: [D10, D13, D16, D22], description: "JIS bar size."}
-        material: {type: string, description: "Steel in the materials file (default: the bar size)."}
+        size: {type: string, description: "JIS bar size (the names in src/sphrc/rebar.py); or give diameter."}
+        diameter: {type: number, exclusiveMinimum: 0, description: "Nominal diameter of a round bar, m (area pi d^2 / 4); or give size."}
+        material: {type: string, description: "Steel in the materials file (default: the bar size; required with diameter)."}
         axis_depth: {type: number, exclusiveMinimum: 0, description: "Distance of the bar axes from that face, m."}
         side_axis: {type: number, exclusiveMinimum: 0, description: "Distance of the outer bar axes from the side faces, m (default: axis_depth)."}
   stirrups:
     type: object
     additionalProperties: false
-    required: [size, spacing]
-    description: Closed rectangular hoops normal to the beam axis.
+    required: [spacing]
+    description: "Closed rectangular hoops normal to the beam axis; without this key the beam has no stirrups."
     properties:
-      size: {type: string, enum: [D10, D13, D16, D22], description: "JIS bar size."}
-      material: {type: string, description: "Steel in the materials file (default: the bar size)."}
+      size: {type: string, description: "JIS bar size (the names in src/sphrc/rebar.py); or give diameter."}
+      diameter: {type: number, exclusiveMinimum: 0, description: "Nominal diameter of a round bar, m; or give size."}
+      material: {type: string, description: "Steel in the materials file (default: the bar size; required with diameter)."}
       spacing: {type: number, exclusiveMinimum: 0, description: "Centre-to-centre spacing along the beam, m."}
       axis_cover: {type: number, exclusiveMinimum: 0, default: 0.03, description: "Distance of the hoop axis from the faces, m."}
       first: {type: number, minimum: 0, description: "x of the first hoop from mid-span, m (default: half a spacing)."}
@@ -54,10 +56,11 @@ properties:
     type: object
     additionalProperties: false
     required: [mass, tip_radius]
-    description: The drop weight, a rigid body with a hemispherical tip.
+    description: "The drop weight, a rigid cylinder with a rounded tip: a hemisphere (no diameter) or a spherical cap of the cylinder's diameter."
     properties:
       mass: {type: number, exclusiveMinimum: 0, description: "Mass of the whole striker, kg."}
-      tip_radius: {type: number, exclusiveMinimum: 0, description: "Radius of the hemispherical tip, m."}
+      tip_radius: {type: number, exclusiveMinimum: 0, description: "Radius of the rounded tip, m."}
+      diameter: {type: number, exclusiveMinimum: 0, description: "Diameter of the cylinder, m; at most 2 tip_radius (default: 2 tip_radius, a hemispherical tip)."}
   provenance:
     type: object
     default: {}
