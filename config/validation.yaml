@@ -10,6 +10,7 @@ study:
   drop_heights: [2.5, 5.0]
   spacings: [0.02, 0.014, 0.01]
   impact_speed: measured
+  measurement: {deflection: mid_height_relative_to_support, force: weight_deceleration, frame_interval: 2.0e-4}
   end_time: 0.04
   residual_window: 0.01
 results_dir: results/validation

@@ -91,7 +91,8 @@ class ImpactSimulation(Simulation):
                                            sup["radius"], sup["friction"]))
         for body in rigid:  # rest every body on the discrete surface (see _place)
             _place(body, model.X, dx / 2, c["gap"] if body.moving else 0.0)
-        probes = {"midspan_bottom": [0.0, 0.0, 0.0], "midspan_top": [0.0, 0.0, d]}
+        probes = {"midspan_bottom": [0.0, 0.0, 0.0], "midspan_top": [0.0, 0.0, d],
+                  "midspan_mid_height": [0.0, 0.0, d / 2], "support_mid_height": [span / 2, 0.0, d / 2]}
         bond = validate(dict(load_yaml(c["materials"]).get("bond", {})),
                         load_schema("case")["properties"]["bond"])
         self._setup(particles, model.materials, model.planes, rigid, probes, model.reinforcement_lines(), bond)
@@ -131,11 +132,17 @@ class ImpactSimulation(Simulation):
         striker = ds.wall_force.sel(wall="striker")
         ds["impact_force"] = (-striker.sel(component="z")).assign_attrs(
             units="N", long_name="contact force between striker and beam (whole beam)")
+        ds["striker_impulse"] = (-ds.wall_impulse.sel(wall="striker", component="z")).assign_attrs(
+            units="N s", long_name="time integral of the contact force on the striker since the start (whole beam, upwards)")
         supports = [w for w in ds.wall.values if str(w).startswith(("support", "hold-down"))]
         ds["support_reaction"] = ds.wall_force.sel(wall=supports, component="z").sum("wall").assign_attrs(
             units="N", long_name="vertical reaction of all supports (whole beam, upwards positive)")
         ds["midspan_displacement"] = (-ds.probe_displacement.sel(probe="midspan_bottom", component="z")).assign_attrs(
             units="m", long_name="mid-span deflection of the bottom face (downwards positive)")
+        dz = ds.probe_displacement.sel(component="z")
+        ds["midspan_deflection_mid_height"] = (dz.sel(probe="support_mid_height") - dz.sel(probe="midspan_mid_height")).assign_attrs(
+            units="m", long_name="mid-span deflection at mid-height relative to the mid-height point above the support "
+                                 "(as measured by DIC; downwards positive)")
         ds["striker_displacement"] = (-ds.rigid_displacement.sel(wall="striker", component="z")).assign_attrs(
             units="m", long_name="striker displacement (downwards positive)")
         ds["striker_velocity"] = (-ds.rigid_velocity.sel(wall="striker", component="z")).assign_attrs(
@@ -162,6 +169,7 @@ class ImpactSimulation(Simulation):
                         impact_speed_m_s=self.impact_speed, whole_beam_factor=self.factor,
                         spacing_m=self.case["spacing"],
                         drop_energy_J=0.5 * self.spec["striker"]["mass"] * self.impact_speed ** 2,
+                        striker_mass_kg=float(self.spec["striker"]["mass"]),
                         specimen_config=str(self.spec))
         return ds
 

@@ -69,19 +69,59 @@ def time_grid(end, interval):
     return np.arange(int(round(end / interval)) + 1) * interval
 
 
-def postprocess_run(ds, end, interval, residual_window):
+MEASUREMENT = {"deflection": "bottom_face", "force": "contact", "frame_interval": 2.0e-4}
+
+
+def measured_like(ds, measurement=None):
+    """The run's deflection and force histories as the experiment measured them
+    (``measurement``: study.measurement in the config schema):
+
+    * deflection ``bottom_face``: the bottom face at mid-span; ``mid_height_relative_to_support``:
+      the mid-height point at mid-span less the mid-height point above the support (DIC);
+    * force ``contact``: the striker-beam contact force; ``weight_deceleration``: the weight's
+      mass times its deceleration -m dv/dt, with v sampled every ``frame_interval`` (a camera)
+      and differentiated by central differences, linear between frames.
+
+    Returns (deflection, force) DataArrays on the run's time axis."""
+    m = {**MEASUREMENT, **(measurement or {})}
+    w = ds.midspan_displacement
+    if m["deflection"] == "mid_height_relative_to_support":
+        w = ds.midspan_deflection_mid_height
+    f = ds.impact_force
+    if m["force"] == "weight_deceleration":
+        t = ds.time.values
+        frames = np.arange(0.0, t[-1] + 1e-12, m["frame_interval"])
+        v = np.interp(frames, t, ds.striker_velocity.values)
+        force = -float(ds.attrs["striker_mass_kg"]) * np.gradient(v, frames)
+        f = f.copy(data=np.interp(t, frames, force)).assign_attrs(
+            units="N", long_name=f"weight's mass x deceleration, velocity sampled every {m['frame_interval']:g} s")
+    return w, f
+
+
+def _impulse(ds, f, measurement):
+    """The contact impulse from the solver's accumulated striker impulse where the run has it
+    and the force is the contact force (exact: the sampled force chatters between samples),
+    else the time integral of the sampled force."""
+    if "striker_impulse" in ds and {**MEASUREMENT, **(measurement or {})}["force"] == "contact":
+        return float(ds.striker_impulse[-1])
+    return float(np.trapezoid(f.values, f.time.values))
+
+
+def postprocess_run(ds, end, interval, residual_window, measurement=None):
     """One run's histories on the common time grid (NaN after an early stop, never
-    extrapolated) and its measurements as scalar variables with units."""
+    extrapolated) and its measurements as scalar variables with units; the deflection and
+    force are those of ``measured_like`` (the histories ``midspan_displacement`` and
+    ``impact_force`` then hold them, the raw peak contact force is ``peak_contact_force``)."""
     t = time_grid(end, interval)
     t_run = ds.time.values
+    w, f = measured_like(ds, measurement)
     out = {}
     for name in HISTORIES:
-        values = np.interp(t, t_run, ds[name].values, left=np.nan, right=np.nan)
+        source = {"midspan_displacement": w, "impact_force": f}.get(name, ds[name])
+        values = np.interp(t, t_run, source.values, left=np.nan, right=np.nan)
         values[t > t_run[-1] * (1 + 1e-9)] = np.nan
-        out[name] = ("time", values, dict(ds[name].attrs))
+        out[name] = ("time", values, dict(source.attrs))
     complete = str(ds.attrs.get("status", "complete")) == "complete"
-    w = ds.midspan_displacement
-    f = ds.impact_force
     tail = w.where(ds.time >= t_run[-1] - residual_window, drop=True)
     long_enough = complete and t_run[-1] >= 2 * residual_window
     reaction = ds.support_reaction
@@ -98,10 +138,10 @@ def postprocess_run(ds, end, interval, residual_window):
                                              "(NaN if the run stopped early or is shorter than twice that)"),
         residual_oscillation=scalar((tail.max() - tail.min()) / 2 if long_enough else np.nan, "m",
                                     "half the peak-to-peak mid-span deflection in the residual window"),
-        peak_impact_force=scalar(f.max(), "N", "largest striker-beam contact force"),
+        peak_impact_force=scalar(f.max(), "N", f"largest impact force ({f.attrs.get('long_name', 'contact force')})"),
+        peak_contact_force=scalar(ds.impact_force.max(), "N", "largest striker-beam contact force"),
         time_to_peak_force=scalar(t_run[int(np.argmax(f.values))], "s", "time of the largest contact force"),
-        impact_impulse=scalar(np.trapezoid(f.values, f.time.values), "N s",
-                              "time integral of the striker-beam contact force"),
+        impact_impulse=scalar(_impulse(ds, f, measurement), "N s", "time integral of the impact force"),
         peak_support_reaction=scalar(reaction.max(), "N", "largest total support reaction (upwards)"),
         max_damage_end=scalar(ds.max_damage[-1], "1", "largest tensile damage at the end of the run"),
         drop_energy=scalar(drop_energy, "J", "kinetic energy of the striker at impact, m v^2 / 2"),
@@ -122,7 +162,9 @@ def postprocess_run(ds, end, interval, residual_window):
     coords = {"time": ("time", t, {"units": "s", "long_name": "simulated time", "standard_name": "time"})}
     keep = ("specimen", "model", "drop_height_m", "spacing_m", "status", "sphrc_version", "git_revision",
             "numba_threads")
-    return xr.Dataset(out, coords=coords, attrs={k: ds.attrs[k] for k in keep if k in ds.attrs})
+    attrs = {k: ds.attrs[k] for k in keep if k in ds.attrs}
+    attrs["measurement"] = str({**MEASUREMENT, **(measurement or {})})
+    return xr.Dataset(out, coords=coords, attrs=attrs)
 
 
 def aggregate(runs):

@@ -12,6 +12,7 @@ rule postprocess_run:
         end=STUDY["end_time"],
         interval=STUDY["output_interval"],
         residual_window=STUDY["residual_window"],
+        measurement=STUDY["measurement"],
     log:
         f"{RESULTS}/logs/postprocess_run/{{specimen}}_H{{height}}_dx{{dx}}.log",
     benchmark:

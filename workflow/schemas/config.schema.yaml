@@ -43,6 +43,23 @@ properties:
         enum: [free_fall, measured]
         default: free_fall
         description: "Striker speed at impact: free_fall sqrt(2 g H), or measured (the impact_speed row of the experiments' measurements for the specimen and drop height)."
+      measurement:
+        type: object
+        default: {}
+        description: "How the experiment measured; the study's deflection and force histories, peaks and residuals are taken the same way."
+        additionalProperties: false
+        properties:
+          deflection:
+            type: string
+            enum: [bottom_face, mid_height_relative_to_support]
+            default: bottom_face
+            description: "bottom_face: the bottom face at mid-span; mid_height_relative_to_support: the mid-height point at mid-span less the one above the support (DIC)."
+          force:
+            type: string
+            enum: [contact, weight_deceleration]
+            default: contact
+            description: "contact: the striker-beam contact force; weight_deceleration: the weight's mass times its deceleration, sampled every frame_interval."
+          frame_interval: {type: number, exclusiveMinimum: 0, default: 2.0e-4, description: "Sampling interval of the weight's velocity for force: weight_deceleration, s (a 5000 frame/s camera: 2e-4)."}
       end_time: {type: number, exclusiveMinimum: 0, default: 0.04, description: "Simulated time of every run, s."}
       output_interval: {type: number, exclusiveMinimum: 0, default: 1.0e-4, description: "Interval of the recorded histories and of the study's common time grid, s."}
       residual_window: {type: number, exclusiveMinimum: 0, default: 0.01, description: "The residual displacement is the mean mid-span deflection over this last part of the run, s."}

@@ -10,7 +10,9 @@ from sphrc.study import postprocess_run
 sys.stderr = open(snakemake.log[0], "w")
 p = snakemake.params
 with xr.open_dataset(snakemake.input[0]) as run:
-    ds = postprocess_run(run, p.end, p.interval, p.residual_window)
+    ds = postprocess_run(run, p.end, p.interval, p.residual_window, p.measurement)
     config = run.attrs["config"]
-ds.attrs.update(provenance({"end_time": p.end, "output_interval": p.interval, "residual_window": p.residual_window}, title=f"sphrc measurements of {snakemake.input[0]}", run_config=config))
+settings = {"end_time": p.end, "output_interval": p.interval, "residual_window": p.residual_window,
+            "measurement": dict(p.measurement)}
+ds.attrs.update(provenance(settings, title=f"sphrc measurements of {snakemake.input[0]}", run_config=config))
 write_netcdf(ds, snakemake.output[0])
