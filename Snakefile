@@ -22,6 +22,7 @@ rule all:
         study_figures(),
         f"{RESULTS}/report/summary.csv",
         f"{RESULTS}/report/summary.md",
+        f"{RESULTS}/report/comparison.md",
         expand(f"{RESULTS}/figures/verification/{{case}}.png", case=list(VERIFICATION["cases"])),
         f"{RESULTS}/figures/materials.png",
     default_target: True

@@ -18,6 +18,7 @@ materials_file: config/materials_chalmers2018.yaml
 experiments:
   measurements: resources/experiments/chalmers-2018/measurements.csv
   histories: resources/experiments/chalmers-2018/dic_histories.csv
+  published_models: resources/experiments/chalmers-2018/published_models.csv
 verification:
   cases: {}
 design_chart:

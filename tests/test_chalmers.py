@@ -140,6 +140,7 @@ def test_comparison_errors_on_synthetic_data(tmp_path):
     from test_study import study  # the synthetic study of the study tests
 
     from sphrc.study import summary_table
+    from sphrc.validation import comparison_table, load_published, write_comparison
 
     path = tmp_path / "m.csv"
     rows = ["specimen,drop_height,sample,quantity,value,unit,source"]
@@ -151,4 +152,17 @@ def test_comparison_errors_on_synthetic_data(tmp_path):
     assert_allclose([row.simulated, row.measured, row.difference_percent], [20.0, 25.0, -20.0])
     assert_allclose(measured_samples(load_measurements(path), "S1616", 1.2, "peak_midspan_displacement"),
                     [0.024, 0.025, 0.026])
-    assert isinstance(comparisons, pd.DataFrame)
+    # the validation table: two spacings with the same synthetic peak (converged), a published
+    # model at 30 mm (+20 %)
+    published = tmp_path / "p.csv"
+    published.write_text("specimen,drop_height,model,quantity,value,unit,source\n"
+                         "S1616,1.2,model A,peak_midspan_displacement,30,mm,test\n")
+    table = comparison_table(study(spacings=(0.025, 0.0125)), load_measurements(path), None, load_published(published))
+    row = table[(table.specimen == "S1616") & (table.drop_height_m == 1.2)
+                & (table.quantity == "peak_midspan_displacement")].iloc[0]
+    assert_allclose([row.measured_mean, row.measured_min, row.measured_max, row.tests], [25, 24, 26, 3])
+    assert_allclose([row["sph_dx12.5mm"], row.sph_error_percent, row["model A"], row["model A error_percent"]],
+                    [20.0, -20.0, 30.0, 20.0])
+    assert row.converged
+    write_comparison(table, tmp_path / "c.md", tmp_path / "c.csv", "test")
+    assert "model A" in (tmp_path / "c.md").read_text()

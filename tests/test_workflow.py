@@ -62,7 +62,7 @@ def test_dry_run_lists_expected_jobs(workdir):
     assert job_counts(out.stdout + out.stderr) == {
         "generate_specimen": 4, "prepare_impact": 16, "simulate_impact": 16, "postprocess_run": 16,
         "aggregate_study": 1, "plot_study": 5, "plot_damage": 2, "summarise_study": 1,
-        "reduced_impact": 8, "aggregate_reduced": 1, "design_chart": 2,
+        "reduced_impact": 8, "aggregate_reduced": 1, "design_chart": 2, "compare_with_tests": 1,
         "prepare_case": 2, "simulate_case": 2, "plot_case": 1, "plot_materials": 1, "all": 1}
 
 
@@ -121,7 +121,8 @@ def test_ci_study_aggregated_netcdf(ci_study):
 @pytest.mark.xdist_group("ci_study")
 def test_ci_study_figures_and_summary(ci_study):
     figures = ci_study / CI_RESULTS / "figures" / "study"
-    names = ["displacement_histories", "force_histories", "peaks", "energy_budget", "damage_S1616", "damage_S1322"]
+    names = ["displacement_histories", "force_histories", "peaks", "energy_budget", "damage_S1616", "damage_S1322",
+             "comparison"]
     for name in names:
         image = matplotlib.image.imread(figures / f"{name}.png")
         assert image.shape[0] > 200 and image.shape[1] > 200 and image.std() > 0.01, name
@@ -165,7 +166,7 @@ def test_adding_a_drop_height_reruns_only_the_new_jobs(ci_study):
     assert job_counts(out.stdout + out.stderr) == {
         "prepare_impact": 2, "simulate_impact": 2, "postprocess_run": 2, "aggregate_study": 1,
         "plot_study": 4, "plot_damage": 2, "summarise_study": 1, "reduced_impact": 2, "aggregate_reduced": 1,
-        "design_chart": 2, "all": 1}
+        "design_chart": 2, "compare_with_tests": 1, "all": 1}
 
 
 @pytest.mark.xdist_group("ci_study")

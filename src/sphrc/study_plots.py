@@ -294,3 +294,40 @@ def plot_design_chart(sweep, study, measurements, png, pdf):
         ax[0].plot([], [], **EXPERIMENT, label="tests")
         ax[0].legend(fontsize=7, loc="upper right")
         _save(fig, png, pdf)
+
+
+def plot_comparison(table, png, pdf):
+    """Per drop, each quantity of ``validation.comparison_table``: the measured mean with the
+    range of the single tests, SPH at every spacing (finest darkest), the 2DOF model and the
+    published models."""
+    quantities = [("peak_midspan_displacement", "peak deflection (mm)"),
+                  ("residual_midspan_displacement", "residual deflection (mm)"),
+                  ("time_to_peak_displacement", "time to peak (ms)"), ("peak_impact_force", "peak force (kN)")]
+    drops = table[["specimen", "drop_height_m"]].drop_duplicates().to_numpy()
+    x = np.arange(len(drops))
+    sph = sorted([c for c in table.columns if c.startswith("sph_dx")], key=lambda c: -float(c[6:-2]))
+    fixed = {"specimen", "drop_height_m", "quantity", "unit", "measured_mean", "measured_min", "measured_max",
+             "tests", "sph_error_percent", "converged", "source", "2dof"}
+    others = [c for c in table.columns if c not in fixed and not c.startswith("sph_dx") and not c.endswith("error_percent")]
+    with plt.rc_context(STYLE):
+        fig, axes = plt.subplots(1, 4, figsize=(15, 3.6), constrained_layout=True)
+        for a, (var, ylabel) in zip(axes, quantities):
+            sub = table[table.quantity == var].set_index(["specimen", "drop_height_m"]).loc[[tuple(d) for d in drops]]
+            lo, hi = sub.measured_min.to_numpy(float), sub.measured_max.to_numpy(float)
+            a.errorbar(x, sub.measured_mean, yerr=[sub.measured_mean - lo, hi - sub.measured_mean], fmt="o",
+                       color="k", capsize=3, label="measured mean, range of the tests")
+            for k, col in enumerate(sph):
+                a.plot(x + 0.12, sub[col], "s", color="C0", alpha=0.35 + 0.65 * (k + 1) / len(sph),
+                       label=f"SPH dx = {col[6:]}")
+            if "2dof" in sub:
+                a.plot(x - 0.12, sub["2dof"], "^", color="C2", label="2DOF (sphrc)")
+            for k, col in enumerate(others):
+                if sub[col].notna().any():
+                    a.plot(x - 0.24, sub[col], "dvx+"[k % 4], color=f"C{3 + k}", label=col)
+            if not np.isfinite(sub.measured_mean.to_numpy(float)).any():
+                a.text(0.02, 0.98, "no measured value", transform=a.transAxes, va="top", fontsize=7, color="0.4")
+            a.set_xticks(x, [f"{sp}\nH = {h:g} m" for sp, h in drops], fontsize=6)
+            a.set(ylabel=ylabel, title=ylabel.split(" (")[0])
+            a.set_ylim(bottom=0)
+        axes[0].legend(fontsize=6)
+        _save(fig, png, pdf)

@@ -77,6 +77,12 @@ def run_mem_mb(wildcards):
     return int(600 + n * 0.01)
 
 
+def published_models():
+    """The published model predictions file of the study's experiments, or none."""
+    path = config["experiments"].get("published_models")
+    return [path] if path else []
+
+
 def verification_runs(wildcards):
     return expand(f"{RESULTS}/verification/runs/{{case}}/dx{{dx}}.nc", case=wildcards.case, dx=list(VERIFICATION_SPACING))
 

@@ -113,6 +113,7 @@ properties:
     additionalProperties: false
     properties:
       measurements: {type: string, default: resources/experiments/measurements.csv, description: "Tidy table of measured values (specimen, drop_height, quantity, value, unit, source)."}
+      published_models: {type: string, description: "Tidy table of published model predictions (specimen, drop_height, model, quantity, value, unit, source), shown beside the measured values; optional."}
       histories: {type: string, default: resources/experiments/histories.csv, description: "Digitised measured histories (specimen, drop_height, quantity, time_ms, value, unit, source), overlaid on the figures."}
   verification:
     type: object
