@@ -1,6 +1,6 @@
 # Materials of the Fujikake et al. (2009) specimens, used by the material-response figure
 # (and by the drop-weight specimens). Every number's source is in `provenance`; values
-# marked UNVERIFIED are the ones model-notes.md section 6 lists as commonly reported but
+# marked UNVERIFIED are the ones docs/model-assumptions.md section 6 lists as commonly reported but
 # not verified against the test report.
 materials:
   concrete:
@@ -49,13 +49,13 @@ bond:
   tau_f_ratio: 0.4
 provenance:
   bond: "fib Model Code 2010, 6.1.1, Table 6.1-1: pull-out failure, good bond conditions (tau_max = 2.5 sqrt(f_ck), s1 = 1 mm, s2 = 2 mm, s3 = clear rib spacing, alpha = 0.4, tau_f = 0.4 tau_max); s3 = 10 mm ASSUMED (rib spacing not known here)"
-  concrete.compressive_strength: "UNVERIFIED: 42 MPa, commonly reported for the tests (model-notes 3, 6)"
-  concrete.fracture_energy: "ASSUMED: within the 100-150 N/m range of model-notes 3"
-  concrete (other values): "defaults of model-notes 3: f_t = 0.33 sqrt(f'c), E = 4700 sqrt(f'c), nu = 0.2, rho = 2400"
-  steel E, nu, rho: "model-notes 5: 200 GPa, 0.3, 7850 kg/m3"
-  D10.yield_strength: "UNVERIFIED: 295 MPa (model-notes 6)"
-  D13.yield_strength: "UNVERIFIED: 397 MPa (model-notes 6)"
-  D16.yield_strength: "UNVERIFIED: 426 MPa (model-notes 6)"
-  D22.yield_strength: "UNVERIFIED: 418 MPa (model-notes 6)"
+  concrete.compressive_strength: "UNVERIFIED: 42 MPa, commonly reported for the tests (model-assumptions §3, §6)"
+  concrete.fracture_energy: "ASSUMED: within the 100-150 N/m range of model-assumptions §3"
+  concrete (other values): "defaults of model-assumptions §3: f_t = 0.33 sqrt(f'c), E = 4700 sqrt(f'c), nu = 0.2, rho = 2400"
+  steel E, nu, rho: "model-assumptions §5: 200 GPa, 0.3, 7850 kg/m3"
+  D10.yield_strength: "UNVERIFIED: 295 MPa (model-assumptions §6)"
+  D13.yield_strength: "UNVERIFIED: 397 MPa (model-assumptions §6)"
+  D16.yield_strength: "UNVERIFIED: 426 MPa (model-assumptions §6)"
+  D22.yield_strength: "UNVERIFIED: 418 MPa (model-assumptions §6)"
   hardening_modulus: "ASSUMED: 1 % of E (no value in the available sources)"
   fracture_strain: "ASSUMED: 0.1 (no value in the available sources)"

@@ -1,4 +1,4 @@
-"""Elastic bar striking a rigid wall (model-notes section 7)."""
+"""Elastic bar striking a rigid wall (model-assumptions §7)."""
 
 import numpy as np
 import pytest

@@ -1,4 +1,4 @@
-"""Rigid sphere striking an elastic block against Hertz theory (model-notes section 7)."""
+"""Rigid sphere striking an elastic block against Hertz theory (model-assumptions §7)."""
 
 import numpy as np
 import pytest

@@ -1,4 +1,4 @@
-"""Concrete and steel models at a material point (paper eqs. 8-16, model-notes sections 3-5)."""
+"""Concrete and steel models at a material point (paper eqs. 8-16, model-assumptions §3-5)."""
 
 import numpy as np
 import pytest
@@ -70,7 +70,7 @@ def test_uniaxial_compression_peak(rate):
 
 @pytest.mark.parametrize("calibration", ["biaxial", "tension"])
 def test_drucker_prager_calibrations(calibration):
-    # reference: model-notes section 3; both pass through (-f'c) in uniaxial compression, the
+    # reference: model-assumptions §3; both pass through (-f'c) in uniaxial compression, the
     # tension one through f_t in uniaxial tension, the biaxial one through 1.16 f'c biaxially
     mat = concrete(dp_calibration=calibration, biaxial_strength_ratio=1.16)
     alpha, k = drucker_prager_constants(mat)
@@ -121,7 +121,7 @@ def test_hydrostatic_compression_follows_the_cap():
 
 
 def test_cap_strain_scale_speeds_up_hardening():
-    # the cap's hardening with scale c: -I1 = h' / (1 + exp(c ev_p)) (model-notes: scale = 1 as
+    # the cap's hardening with scale c: -I1 = h' / (1 + exp(c ev_p)) (model-assumptions §3: scale = 1 as
     # printed is very slow; a larger c hardens faster)
     ds = drive(concrete(rate_effects=NO_RATE, cap_strain_scale=50.0), [hydrostatic(1e-5, -0.02, 400)])
     i1 = np.trace(ds.stress.values, axis1=1, axis2=2)

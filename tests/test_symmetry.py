@@ -1,4 +1,4 @@
-"""Quarter model with two symmetry planes against the full model (model-notes section 2)."""
+"""Quarter model with two symmetry planes against the full model (model-assumptions §2)."""
 
 import numpy as np
 

@@ -1,4 +1,4 @@
-"""Elastic wave speed in a slender bar (model-notes section 7)."""
+"""Elastic wave speed in a slender bar (model-assumptions §7)."""
 
 import numpy as np
 

@@ -15,9 +15,9 @@ striker: {mass: 400.0, tip_radius: 0.09}
 provenance:
   length, span, depth, width: "paper section 4 (1700 mm long, 1400 mm span, 250 mm deep, 150 mm wide)"
   longitudinal_bars sizes and counts: "paper Table 1 (2-D13 top, 2-D22 bottom)"
-  longitudinal_bars axis_depth, side_axis: "UNVERIFIED: bars at about 40 mm from the faces (model-notes 6)"
-  stirrups: "UNVERIFIED: D10 at 75 mm (model-notes 6); axis cover 30 mm ASSUMED"
+  longitudinal_bars axis_depth, side_axis: "UNVERIFIED: bars at about 40 mm from the faces (model-assumptions §6)"
+  stirrups: "UNVERIFIED: D10 at 75 mm (model-assumptions §6); axis cover 30 mm ASSUMED"
   end_cover: "ASSUMED: 25 mm"
-  supports: "UNVERIFIED: supports allow rotation and restrain uplift (model-notes 6); cylinder radius 25 mm and zero friction ASSUMED"
+  supports: "UNVERIFIED: supports allow rotation and restrain uplift (model-assumptions §6); cylinder radius 25 mm and zero friction ASSUMED"
   striker.mass: "paper section 4 (400 kg)"
-  striker.tip_radius: "UNVERIFIED: hemispherical tip of 90 mm radius (model-notes 6)"
+  striker.tip_radius: "UNVERIFIED: hemispherical tip of 90 mm radius (model-assumptions §6)"

@@ -1,6 +1,6 @@
 """Concrete: Drucker-Prager with a plane cap and orthotropic tensile damage (paper section 3).
 
-Plasticity acts on the effective (undamaged) stress sigma_eff (model-notes section 3):
+Plasticity acts on the effective (undamaged) stress sigma_eff (model-assumptions §3):
 
     f_DP = q + alpha I1 / 3 - k,    q = sqrt(3/2 s:s)                     (eq. 8)
     f_PC = -I1 - I1h(ev_p),         I1h = h' / (1 + exp(c ev_p)), h' = 2.5 f'c   (eqs. 9-10)

@@ -1,4 +1,4 @@
-"""Dynamic increase factors of strength (paper section 3.1, model-notes section 4).
+"""Dynamic increase factors of strength (paper section 3.1, model-assumptions §4).
 
 Concrete in compression (Bischoff & Perry 1991), eq. (14), with f_cu in MPa:
     CDIF = (rate / 30e-6)^(1.026 eta)          rate <= 30 / s

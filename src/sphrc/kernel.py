@@ -1,4 +1,4 @@
-"""Cubic B-spline smoothing kernel in 3-D (paper eq. 4, read as in model-notes section 1).
+"""Cubic B-spline smoothing kernel in 3-D (paper eq. 4, read as in model-assumptions §1).
 
     W(q, h) = sigma / h^3 * { 2/3 - q^2 + q^3/2      0 <= q < 1
                             { (2 - q)^3 / 6          1 <= q < 2

@@ -27,7 +27,7 @@ from .steel import _steel_update
 
 
 def concrete_defaults(mat):
-    """Fill the concrete values derived from f'c (model-notes section 3): f_t = 0.33 sqrt(f'c)
+    """Fill the concrete values derived from f'c (model-assumptions §3): f_t = 0.33 sqrt(f'c)
     MPa, E = 4700 sqrt(f'c) MPa, unless given."""
     fc_mpa = mat["compressive_strength"] / 1e6
     # plain floats: the material goes into the run's config, which checkpoints write as YAML
@@ -37,7 +37,7 @@ def concrete_defaults(mat):
 
 
 def drucker_prager_constants(mat):
-    """(alpha, k) of eq. (8) from the configured calibration (model-notes section 3)."""
+    """(alpha, k) of eq. (8) from the configured calibration (model-assumptions §3)."""
     fc = mat["compressive_strength"]
     if mat["dp_calibration"] == "tension":
         ft = mat["tensile_strength"]

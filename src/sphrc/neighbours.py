@@ -4,7 +4,7 @@ The total-Lagrangian formulation evaluates every kernel in the reference configu
 the interaction partners of each particle are fixed at t = 0 (the paper's scheme step (i)): the
 list is built once, in O(N) with a cell-linked list, and stays exact for the whole run.
 
-Symmetry planes are handled by mirror images (model-notes section 2). A neighbour entry is a
+Symmetry planes are handled by mirror images (model-assumptions §2). A neighbour entry is a
 pair (j, m) where the bit mask m says across which planes (bit 0: x, 1: y, 2: z) particle j is
 reflected; m = 0 is j itself. Images are never stored as particles.
 """

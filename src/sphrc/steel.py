@@ -1,4 +1,4 @@
-"""Reinforcing steel: von Mises plasticity with linear isotropic hardening (model-notes 5).
+"""Reinforcing steel: von Mises plasticity with linear isotropic hardening (model-assumptions §5).
 
     f = q - (f_y SDIF + H eps_p_eq),   q = sqrt(3/2 s:s)
 
