@@ -1,13 +1,13 @@
 # Two entry points, each creating (or reusing) the virtual environment from pyproject.toml:
 #   make study   run the default study through Snakemake
-#   make test    run the test suite
+#   make test    run the test suite (make test-quick: the fast tier)
 PYTHON ?= python3
 VENV ?= .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-stamp
 JOBS ?= 2
 
-.PHONY: study validation report test bench lint clean clean-cache
+.PHONY: study validation report test test-quick bench lint clean clean-cache
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -25,7 +25,11 @@ report: $(STAMP)
 	$(BIN)/snakemake --profile workflow/profiles/default --report results/report/report.html
 
 test: $(STAMP)
-	$(BIN)/python -m pytest -n $(JOBS) --dist loadgroup tests
+	$(BIN)/python -m pytest -n $(JOBS) --dist loadgroup --durations=25 tests
+
+# the fast tier for development (about 3 minutes): everything not marked slow
+test-quick: $(STAMP)
+	$(BIN)/python -m pytest -n $(JOBS) --dist loadgroup -m "not slow" --durations=10 tests
 
 bench: $(STAMP)
 	$(BIN)/sphrc bench --material elastic
