@@ -30,6 +30,10 @@ def test_energy_conserved_over_ten_periods(long_vibration):
     total = first10.kinetic_energy + first10.internal_energy
     assert float(np.abs(total - e0).max()) < 0.02 * e0
     assert float(np.abs(first10.energy_error).max()) < 0.02 * e0
+    # regression bounds beside the acceptance: measured 0.68 % drift (the hourglass control's
+    # work is outside E_kin + E_int) and a balance error of 6.9e-4
+    assert float(np.abs(total - e0).max()) < 0.01 * e0
+    assert float(np.abs(first10.energy_error).max()) < 1.5e-3 * e0
     # the energy really moves between kinetic and strain energy
     assert float(first10.internal_energy.max()) > 0.9 * e0
 

@@ -9,6 +9,8 @@ import yaml
 from sphrc.config import load_yaml
 from sphrc.impact import ImpactSimulation
 
+pytestmark = pytest.mark.slow  # drop-weight runs of S1616 (minutes)
+
 ROOT = Path(__file__).resolve().parents[1]
 CASE = ROOT / "config" / "impacts" / "S1616_H1.2_dx25.yaml"
 
@@ -30,10 +32,12 @@ def s1616():
 
 def test_energy_balance_s1616_1p2m(s1616):
     # acceptance: the energy balance error stays under 5 % of the input energy (the striker's
-    # kinetic energy plus the work of gravity); measured 3e-5
+    # kinetic energy plus the work of gravity)
     sim, ds = s1616
     e_in = float(ds.kinetic_energy[0] + ds.gravity_work.max())
     assert float(np.abs(ds.energy_error).max()) < 0.05 * e_in
+    # regression bound beside the acceptance: drop-weight runs measure 4e-6 to 3e-5
+    assert float(np.abs(ds.energy_error).max()) < 3e-4 * e_in
     # the budget is made of real terms: plastic work and damage dissipation both occur
     assert float(ds.plastic_work[-1]) > 0 and float(ds.damage_dissipation[-1]) > 0
 

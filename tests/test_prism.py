@@ -12,6 +12,8 @@ from numpy.testing import assert_allclose
 
 from sphrc.simulation import Simulation
 
+pytestmark = pytest.mark.slow  # notched-prism fracture runs at two spacings
+
 
 def pulled_prism(dx, length=0.21, width=0.04, speed=0.02, elongation=3e-4, floor=0.0):
     case = {"geometry": {"lower": [0, 0, 0], "upper": [length, width, width], "spacing": dx},

@@ -6,6 +6,8 @@ import pytest
 from sphrc.dif import compression_dif
 from sphrc.simulation import Simulation
 
+pytestmark = pytest.mark.slow  # compressed cube and steel bar runs
+
 FC = 42e6
 
 

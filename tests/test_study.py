@@ -84,11 +84,17 @@ def test_aggregate_refuses_an_incomplete_grid():
         aggregate(runs)
 
 
-def test_shipped_experiment_tables_have_a_source_for_every_value():
-    m = load_measurements(ROOT / "resources" / "experiments" / "measurements.csv")
-    assert (m.source[m.value.notna()].str.len() > 0).all()
-    h = load_histories(ROOT / "resources" / "experiments" / "histories.csv")
+@pytest.mark.parametrize("folder", ["", "chalmers-2018"])
+def test_shipped_experiment_tables_have_a_source_for_every_value(folder):
+    # the loader refuses a value without a source, so loading is the check; that it sees
+    # values at all is asserted too (the Fujikake table holds only the set-up: mass, speed)
+    path = ROOT / "resources" / "experiments" / folder
+    m = load_measurements(path / "measurements.csv")
+    with_value = m[m.value.notna()]
+    assert len(with_value) >= 4 and (with_value.source.str.strip().str.len() > 0).all()
+    h = load_histories(path / ("histories.csv" if not folder else "dic_histories.csv"))
     assert list(h.columns[:7]) == ["specimen", "drop_height", "quantity", "time_ms", "value", "unit", "source"]
+    assert len(h) == 0 if not folder else len(h) == 24
 
 
 @pytest.mark.parametrize("row, message", [

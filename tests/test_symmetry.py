@@ -1,10 +1,13 @@
 """Quarter model with two symmetry planes against the full model (model-assumptions §2)."""
 
+import pytest
 import numpy as np
 
 from conftest import beam_case, excite_first_mode, relative_midspan_deflection
 from references import STEEL, timoshenko_free_free_frequency
 from sphrc.simulation import Simulation
+
+pytestmark = pytest.mark.slow  # quarter and full model runs
 
 
 def test_quarter_model_matches_full_model():

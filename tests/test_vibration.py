@@ -6,6 +6,8 @@ from conftest import beam_case, excite_first_mode, relative_midspan_deflection
 from references import STEEL, timoshenko_free_free_frequency, zero_crossings
 from sphrc.simulation import Simulation
 
+pytestmark = pytest.mark.slow  # beam vibration runs over several periods
+
 
 def measured_frequency(n):
     d, ratio = 0.02, 10

@@ -98,6 +98,7 @@ def ci_study(tmp_path_factory):
     return path
 
 
+@pytest.mark.slow
 @pytest.mark.xdist_group("ci_study")
 def test_ci_study_aggregated_netcdf(ci_study):
     ci = yaml.safe_load((ci_study / "config" / "ci.yaml").read_text())["study"]
@@ -118,6 +119,7 @@ def test_ci_study_aggregated_netcdf(ci_study):
         assert ds.midspan_displacement.encoding.get("zlib") or ds.midspan_displacement.encoding.get("compression")
 
 
+@pytest.mark.slow
 @pytest.mark.xdist_group("ci_study")
 def test_ci_study_figures_and_summary(ci_study):
     figures = ci_study / CI_RESULTS / "figures" / "study"
@@ -148,12 +150,14 @@ def test_ci_study_figures_and_summary(ci_study):
     assert "## Comparisons without a measured value" in text and "peak_midspan_displacement" in text
 
 
+@pytest.mark.slow
 @pytest.mark.xdist_group("ci_study")
 def test_ci_study_second_invocation_does_nothing(ci_study):
     out = snakemake("-n", "--profile", "workflow/profiles/ci", cwd=ci_study)
     assert out.returncode == 0 and "Nothing to be done" in out.stdout + out.stderr
 
 
+@pytest.mark.slow
 @pytest.mark.xdist_group("ci_study")
 def test_adding_a_drop_height_reruns_only_the_new_jobs(ci_study):
     ci = yaml.safe_load((ci_study / "config" / "ci.yaml").read_text())
@@ -169,10 +173,13 @@ def test_adding_a_drop_height_reruns_only_the_new_jobs(ci_study):
         "design_chart": 2, "compare_with_tests": 1, "all": 1}
 
 
+@pytest.mark.slow
 @pytest.mark.xdist_group("ci_study")
-def test_a_resubmitted_simulation_job_resumes_from_its_checkpoint(ci_study):
+def test_a_resubmitted_simulation_job_resumes_from_its_checkpoint(ci_study, tmp_path):
     # what a cluster does at a time limit: the job's `sphrc run` gets SIGTERM, writes a
-    # checkpoint and exits; Snakemake then re-runs the job, which resumes instead of restarting
+    # checkpoint and exits; Snakemake then re-runs the job, which resumes instead of restarting.
+    # On a copy of the CI study, so no other test sees the changes.
+    ci_study = Path(shutil.copytree(ci_study, tmp_path / "copy", symlinks=True))
     run_nc = ci_study / CI_RESULTS / "runs" / "S1616" / "H1.2m_dx25mm.nc"
     run_nc.unlink()
     cmd = [sys.executable, "-m", "sphrc.cli", "--threads", "2", "run", f"{CI_RESULTS}/cases/S1616/H1.2m_dx25mm.yaml",
