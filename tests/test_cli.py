@@ -90,3 +90,34 @@ def test_specimen_command_and_paraview_series(tmp_path, capsys):
     assert "run_000.vtu" in pvd
     vtu = (tmp_path / "vtk" / "run_000.vtu").read_text()
     assert 'Name="damage"' in vtu and f'NumberOfPoints="{ds.sizes["particle"]}"' in vtu
+
+
+def test_missing_files_exit_2_with_a_message(tmp_path, capsys):
+    missing = str(tmp_path / "nothere.yaml")
+    for argv in (["run", missing, "-o", "x.nc"], ["reduced", missing, "-o", "x.nc"],
+                 ["material", missing, "-o", "x.nc"], ["specimen", missing, "-o", "x.nc"]):
+        assert main(argv) == 2, argv
+        assert "cannot read" in capsys.readouterr().err
+
+
+def test_version_and_defaults_in_help(capsys):
+    import pytest
+
+    from sphrc import __version__
+
+    with pytest.raises(SystemExit):
+        main(["--version"])
+    assert __version__ in capsys.readouterr().out
+    with pytest.raises(SystemExit):
+        main(["specimen", "--help"])
+    assert "(default: quarter)" in capsys.readouterr().out
+
+
+def test_unknown_key_suggests_the_close_one_and_names_the_kind(tmp_path, capsys):
+    case = {**BAR, "intial_velocity": [0, 0, -5.0]}
+    assert main(["run", str(write_case(tmp_path, case)), "-o", str(tmp_path / "x.nc")]) == 2
+    err = capsys.readouterr().err
+    assert "'intial_velocity': did you mean 'initial_velocity'?" in err and "read as a case" in err
+    # the explicit kind: a verification case read as an impact case fails on the impact schema
+    assert main(["run", str(write_case(tmp_path, BAR)), "--kind", "impact", "-o", str(tmp_path / "x.nc")]) == 2
+    assert "read as" not in capsys.readouterr().err

@@ -1,11 +1,12 @@
 """Bad input stops before any computation with a message naming key, value and rule."""
 
 import copy
+from pathlib import Path
 
 import pytest
 
 from references import STEEL
-from sphrc.config import ConfigError, load_case
+from sphrc.config import ConfigError, load_case, load_yaml
 
 GOOD = {
     "geometry": {"lower": [0, 0, 0], "upper": [0.1, 0.02, 0.02], "spacing": 0.005},
@@ -51,3 +52,17 @@ def test_bad_value_names_key_value_and_rule(path, value, expect):
         load_case(modified(path, value))
     for text in expect:
         assert text in str(err.value)
+
+
+def test_enumerations_and_defaults_live_in_the_schemas():
+    """The model extents, bar sizes and solver defaults have one source: the schemas (and
+    rebar.JIS_BARS for the bar sizes); code, CLI and the workflow schema read or match them."""
+    from sphrc.config import load_schema, schema_default
+    from sphrc.impact import FACTOR
+    from sphrc.specimen import MODELS
+
+    workflow = load_yaml(Path(__file__).parents[1] / "workflow/schemas/config.schema.yaml")
+    assert list(MODELS) == load_schema("impact")["properties"]["model"]["enum"]
+    assert workflow["properties"]["study"]["properties"]["model"]["enum"] == list(MODELS) == list(FACTOR)
+    assert "enum" not in load_schema("specimen")["properties"]["longitudinal_bars"]["items"]["properties"]["size"]
+    assert schema_default("case", "solver.cfl") == 0.3 and schema_default("case", "solver.smoothing_length_ratio") == 1.2

@@ -177,3 +177,22 @@ def test_runtime_estimate_matches_the_built_model():
     sim.step()
     assert n == pytest.approx(sim.particles.n, rel=0.25)
     assert steps == pytest.approx(0.01 / sim.dt, rel=0.25)
+
+
+def test_a_real_run_goes_through_postprocess_aggregate_and_summary(tmp_path):
+    """The run-output contract: a drop-weight run made through the library (not the CLI)
+    carries every attribute the study needs, so postprocess -> aggregate -> summary work on it
+    (before, the summary failed on the CLI-only particles / steps / wall time)."""
+    from sphrc.impact import ImpactSimulation
+
+    case = {"specimen": str(ROOT / "config/specimens/Chalmers-10kg.yaml"),
+            "materials": str(ROOT / "config/materials_chalmers2018.yaml"), "drop_height": 2.5,
+            "spacing": 0.025, "time": {"end": 5e-4, "output_interval": 1e-4}}
+    sim = ImpactSimulation(case)
+    sim.run(progress=False)
+    post = postprocess_run(sim.to_dataset(), 5e-4, 1e-4, 1e-4)
+    for name in HISTORIES:
+        assert name in post and np.isfinite(post[name].values).all(), name
+    runs, _ = summary_table(aggregate([post]), load_measurements(ROOT / "resources/experiments/measurements.csv"))
+    row = runs.iloc[0]
+    assert row.particles == sim.particles.n and row.steps == sim.step_count and row.particle_steps_per_s > 0

@@ -19,9 +19,14 @@ def _run(args):
 
     try:
         raw = load_yaml(args.case)
-        sim = ImpactSimulation(raw) if "specimen" in raw else Simulation(raw)
+        kind = args.kind if args.kind != "auto" else ("impact" if "specimen" in raw else "case")
+        sim = ImpactSimulation(raw) if kind == "impact" else Simulation(raw)
+    except OSError as err:
+        print(f"sphrc: cannot read {args.case}: {err.strerror}", file=sys.stderr)
+        return 2
     except ConfigError as err:
-        print(f"sphrc: invalid case {args.case}: {err}", file=sys.stderr)
+        how = "" if args.kind != "auto" else f" (read as {'an impact case: it has' if kind == 'impact' else 'a case: it has no'} 'specimen'; --kind chooses)"
+        print(f"sphrc: invalid case {args.case}{how}: {err}", file=sys.stderr)
         return 2
     out = Path(args.output)
     remove_stale_parts(out.parent, out.name)  # left by a run killed while writing
@@ -68,7 +73,7 @@ def _run(args):
     ds.attrs.update(provenance(sim.case, title=f"sphrc run: {name}", status=status, particles=p.n,
                                steps=sim.step_count, wall_time_s=round(sim.wall_time, 3),
                                restarted_from_step=-1 if restarted is None else restarted,
-                               pair_interactions=sim.nl.pairs))
+                               pair_interactions=sim.nl.pairs))  # an ImpactSimulation's dataset has the last four too
     write_netcdf(ds, out)
     if status == "complete" and not args.keep_checkpoints:
         ckpt.clear()
@@ -88,6 +93,9 @@ def _specimen(args):
     try:
         model = build_specimen(args.specimen, load_yaml(args.materials)["materials"], args.spacing, args.model,
                                args.smoothing_length_ratio)
+    except OSError as err:
+        print(f"sphrc: cannot read {err.filename}: {err.strerror}", file=sys.stderr)
+        return 2
     except ConfigError as err:
         print(f"sphrc: invalid specimen {args.specimen}: {err}", file=sys.stderr)
         return 2
@@ -107,6 +115,9 @@ def _material(args):
 
     try:
         ds, cfg = run_config(args.path)
+    except OSError as err:
+        print(f"sphrc: cannot read {args.path}: {err.strerror}", file=sys.stderr)
+        return 2
     except ConfigError as err:
         print(f"sphrc: invalid material path {args.path}: {err}", file=sys.stderr)
         return 2
@@ -148,11 +159,20 @@ def _bench(args):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(prog="sphrc", description=__doc__)
+    from . import __version__
+    from .config import schema_default
+    from .specimen import MODELS
+
+    fmt = argparse.ArgumentDefaultsHelpFormatter
+    parser = argparse.ArgumentParser(prog="sphrc", description=__doc__, formatter_class=fmt)
+    parser.add_argument("--version", action="version", version=f"sphrc {__version__}")
     parser.add_argument("--threads", type=int, default=None, help="numba threads (default: all cores)")
     sub = parser.add_subparsers(dest="command", required=True)
-    run = sub.add_parser("run", help="run one case and write its histories to netCDF")
+    run = sub.add_parser("run", help="run one case and write its histories to netCDF", formatter_class=fmt)
     run.add_argument("case", help="case YAML file")
+    run.add_argument("--kind", choices=["auto", "impact", "case"], default="auto",
+                     help="impact: a drop-weight case (impact.schema.yaml); case: a verification case "
+                          "(case.schema.yaml); auto: impact if the file has a 'specimen' key")
     run.add_argument("-o", "--output", required=True, help="output netCDF file")
     run.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
     run.add_argument("--vtk", metavar="DIR", help="also write the snapshots as a ParaView series in DIR")
@@ -167,25 +187,28 @@ def main(argv=None):
                     help="resume even from a checkpoint of a different config or code version")
     ck.add_argument("--keep-checkpoints", action="store_true", help="keep the checkpoints of a completed run")
     run.set_defaults(func=_run)
-    red = sub.add_parser("reduced", help="run the 2DOF model (weight + equivalent beam) of an impact case")
+    red = sub.add_parser("reduced", help="run the 2DOF model (weight + equivalent beam) of an impact case",
+                         formatter_class=fmt)
     red.add_argument("case", help="impact case YAML file (as for run; its 'reduced' section holds the options)")
     red.add_argument("-o", "--output", required=True, help="output netCDF file")
     red.set_defaults(func=_reduced)
-    spc = sub.add_parser("specimen", help="generate a specimen's particles, print a summary, draw the layout")
+    spc = sub.add_parser("specimen", help="generate a specimen's particles, print a summary, draw the layout",
+                         formatter_class=fmt)
     spc.add_argument("specimen", help="specimen YAML file")
     spc.add_argument("-o", "--output", required=True, help="output netCDF file of the particles")
     spc.add_argument("--materials", default="config/materials.yaml", help="materials file")
     spc.add_argument("--spacing", type=float, default=0.025, help="particle spacing, m")
-    spc.add_argument("--model", choices=["quarter", "half", "full"], default="quarter")
-    spc.add_argument("--smoothing-length-ratio", type=float, default=1.2,
-                     help="h / dx of the runs that will use these particles (default 1.2)")
+    spc.add_argument("--model", choices=MODELS, default=schema_default("impact", "model"), help="modelled part")
+    spc.add_argument("--smoothing-length-ratio", type=float,
+                     default=schema_default("case", "solver.smoothing_length_ratio"),
+                     help="h / dx of the runs that will use these particles")
     spc.add_argument("--figure", help="layout figure (PNG or PDF)")
     spc.set_defaults(func=_specimen)
-    mat = sub.add_parser("material", help="drive one material point along a strain path")
+    mat = sub.add_parser("material", help="drive one material point along a strain path", formatter_class=fmt)
     mat.add_argument("path", help="material-point YAML file (material + path)")
     mat.add_argument("-o", "--output", required=True, help="output netCDF file")
     mat.set_defaults(func=_material)
-    bench = sub.add_parser("bench", help="time steps of a ~20,000-particle elastic block")
+    bench = sub.add_parser("bench", help="time steps of a ~20,000-particle elastic block", formatter_class=fmt)
     bench.add_argument("--spacing", type=float, default=0.005, help="particle spacing, m")
     bench.add_argument("--seconds", type=float, default=10.0, help="timed wall-clock seconds")
     bench.add_argument("--material", choices=["elastic", "concrete"], default="elastic",

@@ -4,9 +4,9 @@ Every error names the key (dotted path), the offending value and what is allowed
 raised before any computation starts.
 """
 
-from importlib.resources import files
-
+import difflib
 import re
+from importlib.resources import files
 
 import jsonschema
 import numpy as np
@@ -70,6 +70,15 @@ def load_schema(name):
     return yaml.safe_load(files("sphrc").joinpath("schemas", f"{name}.schema.yaml").read_text())
 
 
+def schema_default(name, path):
+    """The default of the key at dotted ``path`` in the shipped schema ``name``: code reads
+    defaults from the schemas, so they live in one place."""
+    node = load_schema(name)
+    for part in path.split("."):
+        node = node["properties"][part]
+    return node["default"]
+
+
 def _describe(err):
     key = ".".join(str(p) for p in err.absolute_path) or "<top level>"
     desc = err.schema.get("description", "")
@@ -77,7 +86,10 @@ def _describe(err):
         allowed = sorted(err.schema.get("properties", {}))
         extra = sorted(set(err.instance) - set(allowed))
         where = f"'{key}'" if err.absolute_path else "the top level"
-        return (f"unknown config key(s) {extra} in {where}; allowed keys: {allowed}")
+        hints = [f"{k!r}: did you mean {close[0]!r}?" for k in extra
+                 if (close := difflib.get_close_matches(k, allowed, n=1))]
+        return (f"unknown config key(s) {extra} in {where}" + (f" ({'; '.join(hints)})" if hints else "")
+                + f"; allowed keys: {allowed}")
     if err.validator == "required":
         return f"config section '{key}' lacks a required key: {err.message}"
     rule = {

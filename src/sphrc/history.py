@@ -58,9 +58,6 @@ class History:
         self.rigid_displacement.append(np.array(rigid_displacement, dtype=float).reshape(-1, 3))
         self.rigid_velocity.append(np.array(rigid_velocity, dtype=float).reshape(-1, 3))
 
-    def __len__(self):
-        return len(self.time)
-
     def to_dataset(self, fields=None, scale=1.0):
         """The histories as a Dataset; ``fields`` (name -> (dims, array, attrs)) adds
         per-particle fields on the dimension ``particle``. Energies (J), forces (N) and

@@ -164,6 +164,8 @@ class ImpactSimulation(Simulation):
             ds.attrs.update(section_cracking_moment_Nm=e["M_cr"], section_yield_moment_Nm=e["M_y"],
                             section_plastic_moment_Nm=e["M_u"], static_collapse_load_N=e["P_collapse"],
                             rigid_plastic_deflection_m=e["rigid_plastic_deflection"])
+        ds.attrs.update(particles=self.particles.n, steps=self.step_count, wall_time_s=round(self.wall_time, 3),
+                        pair_interactions=self.nl.pairs)
         ds.attrs.update(specimen=self.spec["name"], model=self.case["model"], loading=self.case["loading"],
                         drop_height_m=self.case.get("drop_height", 0.0),
                         impact_speed_m_s=self.impact_speed, whole_beam_factor=self.factor,

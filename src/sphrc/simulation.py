@@ -33,11 +33,12 @@ from .state import P_E, P_RHO, S_DAMAGE, S_EQPS, S_EVP, S_FAILED, S_RATE, S_WD, 
 
 
 class InstabilityError(RuntimeError):
-    """The state became non-finite; the history up to that point is kept on ``history``."""
+    """The state became non-finite at simulated ``time`` (the message names the step and the
+    particle); the run's history up to that point stays on the simulation."""
 
-    def __init__(self, message, step, time, particle, history):
+    def __init__(self, message, time):
         super().__init__(message)
-        self.step, self.time, self.particle, self.history = step, time, particle, history
+        self.time = time
 
 
 def gradient_weights(particles, nl, h, planes, correction):
@@ -255,8 +256,7 @@ class Simulation:
     def _unstable(self, particle, what):
         raise InstabilityError(
             f"run became unstable at step {self.step_count}, t = {self.time:.6e} s: particle {particle} "
-            f"(reference position {self.particles.X[particle].tolist()} m) {what}",
-            self.step_count, self.time, particle, self.history)
+            f"(reference position {self.particles.X[particle].tolist()} m) {what}", self.time)
 
     # --- measurements --------------------------------------------------------------------
     def kinetic_energy(self):

@@ -23,7 +23,7 @@ from .neighbours import build_neighbours
 from .particles import line_points
 from .rebar import bar_section
 
-MODELS = ("quarter", "half", "full")
+MODELS = tuple(load_schema("impact")["properties"]["model"]["enum"])  # the model extents
 CONCRETE_KIND, BAR_KIND, STIRRUP_KIND = 0, 1, 2
 
 

@@ -8,7 +8,7 @@ described in ``workflow/schemas/config.schema.yaml``).
 import numpy as np
 import xarray as xr
 
-from .config import ConfigError, check_material
+from .config import ConfigError, check_material, schema_default
 
 # histories carried from each run to the study (all whole-beam values, see impact.py)
 HISTORIES = ("midspan_displacement", "impact_force", "support_reaction", "striker_displacement",
@@ -59,7 +59,8 @@ def estimate_cost(case, materials):
         E, nu, rho = m["youngs_modulus"], m.get("poisson_ratio", 0.0), m["density"]
         c_max = max(c_max, np.sqrt(E * (1 - nu) / ((1 + nu) * (1 - 2 * nu)) / rho))
     solver = case.get("solver", {})
-    dt = solver.get("cfl", 0.3) * solver.get("smoothing_length_ratio", 1.2) * dx / c_max
+    dt = (solver.get("cfl", schema_default("case", "solver.cfl"))
+          * solver.get("smoothing_length_ratio", schema_default("case", "solver.smoothing_length_ratio")) * dx / c_max)
     return int(n), int(np.ceil(case["time"]["end"] / dt))
 
 

@@ -2,7 +2,7 @@
 
 from pathlib import Path
 
-from sphrc.config import ConfigError, load_yaml, validate
+from sphrc.config import ConfigError, load_yaml, schema_default, validate
 from sphrc.impact import load_impact_case
 from sphrc.study import estimate_cost, label, load_histories, load_measurements, measured, run_case
 

@@ -14,7 +14,7 @@ rule generate_specimen:
     params:
         spacing=lambda w: SPACINGS[w.dx],
         model=STUDY["model"],
-        h_ratio=STUDY["solver"].get("smoothing_length_ratio", 1.2),
+        h_ratio=STUDY["solver"].get("smoothing_length_ratio", schema_default("case", "solver.smoothing_length_ratio")),
     log:
         f"{RESULTS}/logs/generate_specimen/{{specimen}}_dx{{dx}}.log",
     benchmark:
