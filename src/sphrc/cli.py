@@ -7,27 +7,39 @@ import sys
 import numba
 
 
+def _guarded(what, path, build):
+    """(build(), 0), or (None, 2) with a message naming ``path`` when a file cannot be read or
+    the config is invalid."""
+    from .config import ConfigError
+
+    try:
+        return build(), 0
+    except OSError as err:
+        print(f"sphrc: cannot read {err.filename or path}: {err.strerror}", file=sys.stderr)
+    except ConfigError as err:
+        print(f"sphrc: invalid {what} {path}: {err}", file=sys.stderr)
+    return None, 2
+
+
 def _run(args):
     import signal
     from pathlib import Path
 
     from .checkpoint import Checkpointer, CheckpointMismatch, RunInterrupted, remove_stale_parts
-    from .config import ConfigError, load_yaml
+    from .config import load_yaml
     from .impact import ImpactSimulation
     from .output import provenance, write_netcdf
     from .simulation import InstabilityError, Simulation
 
-    try:
-        raw = load_yaml(args.case)
-        kind = args.kind if args.kind != "auto" else ("impact" if "specimen" in raw else "case")
-        sim = ImpactSimulation(raw) if kind == "impact" else Simulation(raw)
-    except OSError as err:
-        print(f"sphrc: cannot read {args.case}: {err.strerror}", file=sys.stderr)
-        return 2
-    except ConfigError as err:
-        how = "" if args.kind != "auto" else f" (read as {'an impact case: it has' if kind == 'impact' else 'a case: it has no'} 'specimen'; --kind chooses)"
-        print(f"sphrc: invalid case {args.case}{how}: {err}", file=sys.stderr)
-        return 2
+    raw, code = _guarded("case", args.case, lambda: load_yaml(args.case))
+    if code:
+        return code
+    kind = args.kind if args.kind != "auto" else ("impact" if "specimen" in raw else "case")
+    how = "" if args.kind != "auto" else \
+        f" (read as {'an impact case: it has' if kind == 'impact' else 'a case: it has no'} 'specimen'; --kind chooses)"
+    sim, code = _guarded(f"case{how}", args.case, lambda: (ImpactSimulation if kind == "impact" else Simulation)(raw))
+    if code:
+        return code
     out = Path(args.output)
     remove_stale_parts(out.parent, out.name)  # left by a run killed while writing
     ckpt = Checkpointer(args.checkpoint_dir or f"{out}.checkpoint", sim.case, args.checkpoint_steps,
@@ -85,20 +97,15 @@ def _run(args):
 
 
 def _specimen(args):
-    from .config import ConfigError, load_yaml
+    from .config import load_yaml
     from .output import provenance, write_netcdf
     from .plots import plot_specimen_layout
     from .specimen import build_specimen, specimen_dataset
 
-    try:
-        model = build_specimen(args.specimen, load_yaml(args.materials)["materials"], args.spacing, args.model,
-                               args.smoothing_length_ratio)
-    except OSError as err:
-        print(f"sphrc: cannot read {err.filename}: {err.strerror}", file=sys.stderr)
-        return 2
-    except ConfigError as err:
-        print(f"sphrc: invalid specimen {args.specimen}: {err}", file=sys.stderr)
-        return 2
+    model, code = _guarded("specimen", args.specimen, lambda: build_specimen(
+        args.specimen, load_yaml(args.materials)["materials"], args.spacing, args.model, args.smoothing_length_ratio))
+    if code:
+        return code
     print("\n".join(model.summary()))
     ds = specimen_dataset(model)
     ds.attrs.update(provenance(model.spec, title=f"sphrc specimen {model.spec['name']} ({model.model})"))
@@ -109,37 +116,27 @@ def _specimen(args):
 
 
 def _material(args):
-    from .config import ConfigError
     from .material_point import run_config
     from .output import provenance, write_netcdf
 
-    try:
-        ds, cfg = run_config(args.path)
-    except OSError as err:
-        print(f"sphrc: cannot read {args.path}: {err.strerror}", file=sys.stderr)
-        return 2
-    except ConfigError as err:
-        print(f"sphrc: invalid material path {args.path}: {err}", file=sys.stderr)
-        return 2
+    result, code = _guarded("material path", args.path, lambda: run_config(args.path))
+    if code:
+        return code
+    ds, cfg = result
     ds.attrs.update(provenance(cfg, title=f"sphrc material point: {cfg['material'].get('model')}"))
     write_netcdf(ds, args.output)
     return 0
 
 
 def _reduced(args):
-    from .config import ConfigError, load_yaml
+    from .config import load_yaml
     from .output import provenance, write_netcdf
     from .reduced import run_case
 
-    try:
-        case = load_yaml(args.case)
-        ds = run_case(case)
-    except OSError as err:
-        print(f"sphrc: cannot read {args.case}: {err.strerror}", file=sys.stderr)
-        return 2
-    except ConfigError as err:
-        print(f"sphrc: invalid case {args.case}: {err}", file=sys.stderr)
-        return 2
+    case, code = _guarded("case", args.case, lambda: load_yaml(args.case))
+    ds, code = (None, code) if code else _guarded("case", args.case, lambda: run_case(case))
+    if code:
+        return code
     ds.attrs.update(provenance(case, title=f"sphrc 2DOF model: {case.get('name', 'case')}"))
     write_netcdf(ds, args.output)
     print(f"sphrc: {case.get('name', 'case')} (2DOF): peak {float(ds.peak_midspan_displacement) * 1e3:.2f} mm at "
