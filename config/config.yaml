@@ -13,13 +13,13 @@ study:
   snapshots: []
   solver: {}
 results_dir: results
-specimen_dir: config/specimens
-materials_file: config/materials.yaml
+specimen_dir: resources/specimens
+materials_file: resources/materials.yaml
 experiments:
   measurements: resources/experiments/measurements.csv
   histories: resources/experiments/histories.csv
 verification:
   cases:
-    bar_on_wall: config/cases/bar_on_wall.yaml
+    bar_on_wall: examples/cases/bar_on_wall.yaml
   spacings: [5.0e-3, 2.5e-3]
 threads: 2

@@ -3,7 +3,7 @@
 # 100 mm depth), the measured impact speeds. Give it on top of the default config:
 # `make validation`, i.e. `snakemake --profile workflow/profiles/default --configfile
 # config/config.yaml config/validation.yaml`. Parameters fixed before the comparison (see
-# config/materials_chalmers2018.yaml); about 75 minutes of one core.
+# resources/materials_chalmers2018.yaml); about 75 minutes of one core.
 study:
   name: "Validation: Chalmers 2018 drop-weight beams, first drops"
   specimens: [Chalmers-10kg, Chalmers-20kg]
@@ -14,7 +14,7 @@ study:
   end_time: 0.04
   residual_window: 0.01
 results_dir: results/validation
-materials_file: config/materials_chalmers2018.yaml
+materials_file: resources/materials_chalmers2018.yaml
 experiments:
   measurements: resources/experiments/chalmers-2018/measurements.csv
   histories: resources/experiments/chalmers-2018/dic_histories.csv

@@ -18,14 +18,14 @@ from sphrc.study import load_histories, load_measurements, measured, measured_li
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = ROOT / "resources/experiments/chalmers-2018"
-MATERIALS = load_yaml(ROOT / "config/materials_chalmers2018.yaml")["materials"]
+MATERIALS = load_yaml(ROOT / "resources/materials_chalmers2018.yaml")["materials"]
 
 
 @pytest.mark.parametrize("dx", [0.01, 0.014, 0.02])
 def test_beam_builds_with_exact_bars_and_no_stirrups(dx):
     """Four corner bars of 6 mm (pi 6^2 / 4 = 28.27 mm^2 each, to round-off), two in the quarter
     model, at the measured depths; no stirrup; mass within 1 % of geometry x density."""
-    spec = load_specimen(ROOT / "config/specimens/Chalmers-10kg.yaml")
+    spec = load_specimen(ROOT / "resources/specimens/Chalmers-10kg.yaml")
     m = build_specimen(spec, MATERIALS, dx, "quarter")
     bars = [b for b in m.bars if b["kind"] == BAR_KIND]
     assert len(bars) == 2 and not any(b["kind"] == STIRRUP_KIND for b in m.bars)
@@ -48,7 +48,7 @@ def test_beam_builds_with_exact_bars_and_no_stirrups(dx):
     ({"striker": {"mass": 10.0, "tip_radius": 0.03, "diameter": 0.08}}, "'striker.diameter' = 0.08"),
 ])
 def test_bad_bars_and_striker_are_named(change, message):
-    spec = {**load_yaml(ROOT / "config/specimens/Chalmers-10kg.yaml"), **change}
+    spec = {**load_yaml(ROOT / "resources/specimens/Chalmers-10kg.yaml"), **change}
     with pytest.raises(ConfigError, match=message):
         load_specimen(spec)
 
@@ -73,11 +73,11 @@ def test_cap_contact_uses_the_rim_beyond_the_cap():
 
 
 def _lift(tmp_path, uplift_restraint):
-    spec = load_yaml(ROOT / "config/specimens/Chalmers-20kg.yaml")
+    spec = load_yaml(ROOT / "resources/specimens/Chalmers-20kg.yaml")
     spec["supports"]["uplift_restraint"] = uplift_restraint
     path = tmp_path / f"beam-{uplift_restraint}.yaml"
     path.write_text(yaml.safe_dump(spec))
-    sim = ImpactSimulation({"specimen": str(path), "materials": str(ROOT / "config/materials_chalmers2018.yaml"),
+    sim = ImpactSimulation({"specimen": str(path), "materials": str(ROOT / "resources/materials_chalmers2018.yaml"),
                             "drop_height": 5.0, "impact_speed": 9.9, "spacing": 0.025,
                             "time": {"end": 0.002, "output_interval": 1e-4}})
     sim.run(progress=False)

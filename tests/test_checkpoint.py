@@ -25,7 +25,7 @@ THREADS = "2"
 
 def impact_case(tmp, **time):
     """S1616 from 1.2 m at 25 mm for 3 ms (about 2,000 steps), one snapshot."""
-    case = load_yaml(ROOT / "config" / "impacts" / "S1616_H1.2_dx25.yaml")
+    case = load_yaml(ROOT / "examples" / "impacts" / "S1616_H1.2_dx25.yaml")
     case.update(specimen=str(ROOT / case["specimen"]), materials=str(ROOT / case["materials"]),
                 snapshots=[0.001], time={"end": 0.003, "output_interval": 1e-4, **time})
     path = tmp / "case.yaml"

@@ -73,15 +73,15 @@ def test_specimen_command_and_paraview_series(tmp_path, capsys):
     from pathlib import Path
     root = Path(__file__).resolve().parents[1]
     out = tmp_path / "s1616.nc"
-    assert main(["specimen", str(root / "config/specimens/S1616.yaml"), "-o", str(out),
-                 "--materials", str(root / "config/materials.yaml"), "--figure", str(tmp_path / "s.png")]) == 0
+    assert main(["specimen", str(root / "resources/specimens/S1616.yaml"), "-o", str(out),
+                 "--materials", str(root / "resources/materials.yaml"), "--figure", str(tmp_path / "s.png")]) == 0
     text = capsys.readouterr().out
     assert "area  198.60 mm^2 (nominal 198.60)" in text and "mass" in text
     ds = xr.open_dataset(out)
     assert ds.sizes["particle"] > 1000 and "units" in ds.mass.attrs
     assert (tmp_path / "s.png").stat().st_size > 10000
     # a short impact run with one snapshot written for ParaView
-    case = yaml.safe_load((root / "config/impacts/S1616_H1.2_dx25.yaml").read_text())
+    case = yaml.safe_load((root / "examples/impacts/S1616_H1.2_dx25.yaml").read_text())
     case.update(specimen=str(root / case["specimen"]), materials=str(root / case["materials"]),
                 snapshots=[2e-4], time={"end": 4e-4, "output_interval": 1e-4})
     assert main(["run", str(write_case(tmp_path, case)), "-o", str(tmp_path / "run.nc"), "-q",

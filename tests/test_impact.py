@@ -12,7 +12,7 @@ from sphrc.impact import ImpactSimulation
 pytestmark = pytest.mark.slow  # drop-weight runs of S1616 (minutes)
 
 ROOT = Path(__file__).resolve().parents[1]
-CASE = ROOT / "config" / "impacts" / "S1616_H1.2_dx25.yaml"
+CASE = ROOT / "examples" / "impacts" / "S1616_H1.2_dx25.yaml"
 
 
 def impact_case(**over):
@@ -66,7 +66,7 @@ def test_impulse_equals_striker_momentum_change(s1616):
 
 
 def elastic_materials(tmp_path):
-    mats = load_yaml(ROOT / "config" / "materials.yaml")["materials"]
+    mats = load_yaml(ROOT / "resources" / "materials.yaml")["materials"]
     out = {"concrete": {"model": "elastic", "density": 2400.0, "youngs_modulus": 30.46e9, "poisson_ratio": 0.2}}
     for name, m in mats.items():
         if m["model"] == "steel":
@@ -104,7 +104,7 @@ def test_quasi_static_bending_first_yield_load(tmp_path):
     from sphrc.reinforcement import E_EQPS
     from sphrc.specimen import BAR_KIND
 
-    mats = load_yaml(ROOT / "config" / "materials.yaml")["materials"]
+    mats = load_yaml(ROOT / "resources" / "materials.yaml")["materials"]
     for m in mats.values():
         m["rate_effects"] = {"compression": False, "tension": False} if m["model"] == "concrete" else {"yield": False}
     (tmp_path / "static.yaml").write_text(yaml.safe_dump({"materials": mats}))

@@ -122,8 +122,8 @@ def test_sweep_equals_single_runs():
 def test_specimen_model_from_the_section_analysis():
     """S1616's 2DOF inputs: the beam spring is bilinear with 48 EI / L^3 (EI = M_y / kappa_y)
     and 4 M_u / L less w L / 2; the equivalent mass 0.33 rho b d L (Biggs, plastic)."""
-    spec = load_specimen(ROOT / "config/specimens/S1616.yaml")
-    materials = load_yaml(ROOT / "config/materials.yaml")["materials"]
+    spec = load_specimen(ROOT / "resources/specimens/S1616.yaml")
+    materials = load_yaml(ROOT / "resources/materials.yaml")["materials"]
     model, derived = specimen_model(spec, materials)
     L = spec["span"]
     assert_allclose(model.m2, 0.33 * 2400 * 0.15 * 0.25 * L)
@@ -137,7 +137,7 @@ def test_specimen_model_from_the_section_analysis():
 def test_run_case_dataset(tmp_path):
     """An impact case runs through the 2DOF model: CF attributes on every variable, the
     measurements an SPH run has, the drop's momentum m v0 = impulse + weight's final momentum."""
-    case = load_yaml(ROOT / "config/impacts/S1616_H1.2_dx25.yaml")
+    case = load_yaml(ROOT / "examples/impacts/S1616_H1.2_dx25.yaml")
     case = {**case, "specimen": str(ROOT / case["specimen"]), "materials": str(ROOT / case["materials"]),
             "reduced": {"gravity": False}}
     ds = run_case(case)

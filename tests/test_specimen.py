@@ -10,7 +10,7 @@ from sphrc.rebar import JIS_BARS
 from sphrc.specimen import BAR_KIND, build_specimen, load_specimen
 
 ROOT = Path(__file__).resolve().parents[1]
-MATERIALS = load_yaml(ROOT / "config" / "materials.yaml")["materials"]
+MATERIALS = load_yaml(ROOT / "resources" / "materials.yaml")["materials"]
 
 
 @pytest.mark.parametrize("name", ["S1616", "S1322"])
@@ -18,7 +18,7 @@ MATERIALS = load_yaml(ROOT / "config" / "materials.yaml")["materials"]
 def test_bar_area_position_and_mass(name, dx):
     # acceptance: steel area per bar within 2 % of nominal, bar axes at the design position
     # within dx/4, total mass within 1 % of geometry x density, at dx = 10, 15, 25 mm
-    spec = load_specimen(ROOT / "config" / "specimens" / f"{name}.yaml")
+    spec = load_specimen(ROOT / "resources" / "specimens" / f"{name}.yaml")
     m = build_specimen(spec, MATERIALS, dx, "quarter")
     layers = {layer["face"]: layer for layer in spec["longitudinal_bars"]}
     assert [b for b in m.bars if b["kind"] == BAR_KIND], "no bars generated"
@@ -47,7 +47,7 @@ def test_bar_area_position_and_mass(name, dx):
 
 
 def test_quarter_half_full_masses_scale():
-    spec = load_specimen(ROOT / "config" / "specimens" / "S1616.yaml")
+    spec = load_specimen(ROOT / "resources" / "specimens" / "S1616.yaml")
     masses = {model: build_specimen(spec, MATERIALS, 0.025, model).mass.sum() for model in ("quarter", "half", "full")}
     assert abs(masses["half"] / masses["quarter"] - 2) < 1e-3
     assert abs(masses["full"] / masses["quarter"] - 4) < 1e-3
@@ -56,7 +56,7 @@ def test_quarter_half_full_masses_scale():
 
 
 def test_missing_material_and_bad_geometry_are_rejected():
-    spec = load_specimen(ROOT / "config" / "specimens" / "S1616.yaml")
+    spec = load_specimen(ROOT / "resources" / "specimens" / "S1616.yaml")
     with pytest.raises(ConfigError, match="'D16'"):
         build_specimen(spec, {"concrete": MATERIALS["concrete"]}, 0.025)
     bad = dict(spec, span=2.0)
@@ -70,7 +70,7 @@ def test_generated_particles_round_trip_and_refuse_another_spacing(tmp_path):
     # model extent is refused, naming the key
     from sphrc.specimen import load_specimen_model, specimen_dataset
 
-    path = ROOT / "config" / "specimens" / "S1322.yaml"
+    path = ROOT / "resources" / "specimens" / "S1322.yaml"
     m = build_specimen(path, MATERIALS, 0.025, "quarter", 1.2)
     specimen_dataset(m).to_netcdf(tmp_path / "p.nc")
     back = load_specimen_model(tmp_path / "p.nc", path, MATERIALS, 0.025, "quarter", 1.2)
@@ -83,13 +83,13 @@ def test_generated_particles_round_trip_and_refuse_another_spacing(tmp_path):
     with pytest.raises(ConfigError, match=r"model = 'quarter' \(this case: 'half'\)"):
         load_specimen_model(tmp_path / "p.nc", path, MATERIALS, 0.025, "half", 1.2)
     with pytest.raises(ConfigError, match="specimen"):
-        load_specimen_model(tmp_path / "p.nc", ROOT / "config" / "specimens" / "S1616.yaml", MATERIALS,
+        load_specimen_model(tmp_path / "p.nc", ROOT / "resources" / "specimens" / "S1616.yaml", MATERIALS,
                             0.025, "quarter", 1.2)
 
 
 def test_a_bar_outside_the_section_is_refused_with_its_key():
     # regression: a bar whose axis lay outside the section used to be dropped without a word
-    spec = load_yaml(ROOT / "config" / "specimens" / "S1616.yaml")
+    spec = load_yaml(ROOT / "resources" / "specimens" / "S1616.yaml")
     spec["longitudinal_bars"][1]["axis_depth"] = 0.3  # a bottom bar 50 mm above the beam
     with pytest.raises(ConfigError, match=r"'longitudinal_bars.1'.*bottom-1 leaves the modelled part"):
         build_specimen(spec, MATERIALS, 0.025)
@@ -98,7 +98,7 @@ def test_a_bar_outside_the_section_is_refused_with_its_key():
 def test_stirrup_legs_are_chained_and_bars_mirrored_at_the_symmetry_plane():
     # the quarter model: a longitudinal bar starts at x = 0 with a mirror element, a stirrup's
     # three legs are chained and its two end legs meet their images at y = 0
-    model = build_specimen(load_yaml(ROOT / "config" / "specimens" / "S1616.yaml"), MATERIALS, 0.025)
+    model = build_specimen(load_yaml(ROOT / "resources" / "specimens" / "S1616.yaml"), MATERIALS, 0.025)
     lines = model.reinforcement_lines()
     names = [b["name"] for b in model.bars]
     bar = lines[names.index("bottom-1")]

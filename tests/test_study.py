@@ -170,9 +170,9 @@ def test_runtime_estimate_matches_the_built_model():
     from sphrc.study import estimate_cost, run_case
 
     study_cfg = {"model": "quarter", "snapshots": [], "solver": {}, "end_time": 0.01, "output_interval": 1e-4}
-    case = load_impact_case(run_case(study_cfg, ROOT / "config" / "specimens" / "S1616.yaml", 1.2, 0.025,
-                                     ROOT / "config" / "materials.yaml", name="estimate"))
-    n, steps = estimate_cost(case, load_yaml(ROOT / "config" / "materials.yaml")["materials"])
+    case = load_impact_case(run_case(study_cfg, ROOT / "resources" / "specimens" / "S1616.yaml", 1.2, 0.025,
+                                     ROOT / "resources" / "materials.yaml", name="estimate"))
+    n, steps = estimate_cost(case, load_yaml(ROOT / "resources" / "materials.yaml")["materials"])
     sim = ImpactSimulation(case)
     sim.step()
     assert n == pytest.approx(sim.particles.n, rel=0.25)
@@ -185,8 +185,8 @@ def test_a_real_run_goes_through_postprocess_aggregate_and_summary(tmp_path):
     (before, the summary failed on the CLI-only particles / steps / wall time)."""
     from sphrc.impact import ImpactSimulation
 
-    case = {"specimen": str(ROOT / "config/specimens/Chalmers-10kg.yaml"),
-            "materials": str(ROOT / "config/materials_chalmers2018.yaml"), "drop_height": 2.5,
+    case = {"specimen": str(ROOT / "resources/specimens/Chalmers-10kg.yaml"),
+            "materials": str(ROOT / "resources/materials_chalmers2018.yaml"), "drop_height": 2.5,
             "spacing": 0.025, "time": {"end": 5e-4, "output_interval": 1e-4}}
     sim = ImpactSimulation(case)
     sim.run(progress=False)

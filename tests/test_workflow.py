@@ -27,7 +27,7 @@ def snakemake(*args, cwd=ROOT, timeout=300):
 
 def copy_workflow(path):
     """A copy of the workflow, config and experiment data in a scratch directory (results go there)."""
-    for name in ("Snakefile", "config", "workflow", "resources"):
+    for name in ("Snakefile", "config", "workflow", "resources", "examples"):
         src = ROOT / name
         (shutil.copytree if src.is_dir() else shutil.copy)(src, path / name)
     return path
@@ -70,7 +70,7 @@ def test_dry_run_lists_expected_jobs(workdir):
     ("study: {specimens: [S1616], drop_heights: [-0.3], spacings: [0.025]}",
      "'study.drop_heights.0' = -0.3 is not allowed: must be > 0"),
     ("study: {specimens: [S9999], drop_heights: [0.3], spacings: [0.025]}",
-     "'study.specimens' = 'S9999' is not allowed: no file config/specimens/S9999.yaml"),
+     "'study.specimens' = 'S9999' is not allowed: no file resources/specimens/S9999.yaml"),
     ("study: {solver: {cfl: 3.0}}", "config key 'solver.cfl' = 3.0 is not allowed"),
     ("study: {model: eighth}", "'study.model' = 'eighth' is not allowed"),
     ("threads: 0", "'threads' = 0 is not allowed"),

@@ -53,7 +53,7 @@ def run_benchmark(spacing=0.005, seconds=10.0, material="elastic", printer=print
     return result
 
 
-def run_reduced_benchmark(specimen="config/specimens/S1616.yaml", materials="config/materials.yaml",
+def run_reduced_benchmark(specimen="resources/specimens/S1616.yaml", materials="resources/materials.yaml",
                           cases=10_000, figure=None, printer=print):
     """Time a 2DOF design sweep of ``cases`` drops (sqrt(cases) masses x speeds) of a specimen,
     after a compiling warm-up; optionally draw its design chart (no SPH runs or tests on it)."""

@@ -193,7 +193,7 @@ def main(argv=None):
                          formatter_class=fmt)
     spc.add_argument("specimen", help="specimen YAML file")
     spc.add_argument("-o", "--output", required=True, help="output netCDF file of the particles")
-    spc.add_argument("--materials", default="config/materials.yaml", help="materials file")
+    spc.add_argument("--materials", default="resources/materials.yaml", help="materials file")
     spc.add_argument("--spacing", type=float, default=0.025, help="particle spacing, m")
     spc.add_argument("--model", choices=MODELS, default=schema_default("impact", "model"), help="modelled part")
     spc.add_argument("--smoothing-length-ratio", type=float,

@@ -134,7 +134,7 @@ def load_options(options):
 
 
 def specimen_model(spec, materials, options=None, gravity=9.81):
-    """The 2DOF model of a validated specimen with its materials (config/materials.yaml).
+    """The 2DOF model of a validated specimen with its materials (resources/materials.yaml).
     Returns (TwoDOF, dict of the derived inputs with units in the key names)."""
     from .config import check_material
     from .section import specimen_section

@@ -101,7 +101,7 @@ class Section:
 
 
 def specimen_section(spec, materials):
-    """The section of a validated specimen with its materials (config/materials.yaml), compressed
+    """The section of a validated specimen with its materials (resources/materials.yaml), compressed
     at the top face (sagging under the striker)."""
     from .config import check_material
     from .rebar import bar_section

@@ -142,7 +142,7 @@ def fitted_lattice(lower, upper, dx):
 
 def build_specimen(spec, materials, spacing, model="quarter", h_ratio=1.2):
     """Particles of ``spec`` at ``spacing`` for the ``model`` extent; ``materials`` maps names to
-    material dicts (config/materials.yaml)."""
+    material dicts (resources/materials.yaml)."""
     spec = load_specimen(spec)
     lo, hi = model_box(spec, model)
     names, mats = _specimen_materials(spec, materials, spacing)

@@ -104,8 +104,8 @@ properties:
         default: [60, 60]
         description: "Grid points along mass and speed (their product is the number of 2DOF runs)."
   results_dir: {type: string, default: results, description: "Directory of every output of the study: specimens, cases, runs, study netCDF, figures, report, logs and benchmarks. Give each study its own."}
-  specimen_dir: {type: string, default: config/specimens, description: "Directory of the specimen files."}
-  materials_file: {type: string, default: config/materials.yaml, description: "Materials file (materials + provenance) the specimens name."}
+  specimen_dir: {type: string, default: resources/specimens, description: "Directory of the specimen files."}
+  materials_file: {type: string, default: resources/materials.yaml, description: "Materials file (materials + provenance) the specimens name."}
   experiments:
     type: object
     default: {}

@@ -1,7 +1,7 @@
 # S1616 struck from 1.2 m, quarter model at the coarse (CI) resolution.
 name: S1616-H1.2-dx25
-specimen: config/specimens/S1616.yaml
-materials: config/materials.yaml
+specimen: resources/specimens/S1616.yaml
+materials: resources/materials.yaml
 drop_height: 1.2
 model: quarter
 spacing: 0.025

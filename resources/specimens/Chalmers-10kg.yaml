@@ -1,6 +1,6 @@
 # Chalmers 2018 drop-weight beam struck by the 10 kg weight (J. Jonsson and A. Stenseke, Master's
 # thesis ACEX30-18-34, Chalmers University of Technology, 2018; resources/experiments/chalmers-2018/).
-# Use with materials_file: config/materials_chalmers2018.yaml. Sources: `provenance` below.
+# Use with materials_file: resources/materials_chalmers2018.yaml. Sources: `provenance` below.
 name: Chalmers-10kg
 length: 1.18
 span: 1.0
