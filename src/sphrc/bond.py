@@ -21,8 +21,8 @@ E_c ds per node (ASSUMED, of the order of the concrete's stiffness around the ba
 """
 
 import numpy as np
-from numba import njit
 
+from .jit import kernel
 from .config import ConfigError
 
 ELASTIC_BOND, FIB2010 = 0, 1
@@ -53,7 +53,7 @@ def bond_parameters(bond, concrete, diameter):
     return row
 
 
-@njit(cache=True)
+@kernel()
 def _envelope(s, p):
     """Monotonic bond stress at slip s >= 0, Pa."""
     if p[BP_LAW] == ELASTIC_BOND:
@@ -69,7 +69,7 @@ def _envelope(s, p):
     return p[BP_TF]
 
 
-@njit(cache=True)
+@kernel()
 def _bond_tau(s, st, p):
     """Bond stress at slip s; ``st`` holds (largest |s|, tau, s) of the last step, updated."""
     if p[BP_LAW] == ELASTIC_BOND:

@@ -31,8 +31,8 @@ the stored energy.
 """
 
 import numpy as np
-from numba import njit
 
+from .jit import kernel
 from .dif import _cdif, _tdif
 from .linalg3 import _matmul, _rotate, _sym_eig, _sym_eigvals
 from .state import (P_ALPHA, P_CAPSCALE, P_CRATE, P_E, P_FC, P_FT, P_G, P_GF, P_HBAND, P_HCAP,
@@ -40,12 +40,12 @@ from .state import (P_ALPHA, P_CAPSCALE, P_CRATE, P_E, P_FC, P_FT, P_G, P_GF, P_
                     S_EVP, S_FRAME, S_KAPPA, S_SEFF, S_WD, S_WP)
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _cap_i1h(hcap, scale, ev):
     return hcap / (1.0 + np.exp(scale * ev))
 
 
-@njit(cache=True)
+@kernel()
 def _cap_solve(i1_tr, ev_n, K, hcap, scale):
     """Volumetric plastic strain increment dev <= 0 with -(I1_tr - 3K dev) = I1h(ev_n + dev)."""
     lo = -(-i1_tr) / (3.0 * K) - 1.0  # g(lo) < 0: 3K dev alone outweighs -I1_tr
@@ -66,7 +66,7 @@ def _cap_solve(i1_tr, ev_n, K, hcap, scale):
     return dev
 
 
-@njit(cache=True)
+@kernel()
 def _return_map(s_tr, i1_tr, ev_n, G, K, alpha, k, hcap, scale, out):
     """Associative return of the trial stress onto DP / cap / corner; returns the surface hit
     (0 elastic, 1 DP, 2 cap, 3 corner, 4 apex); DP only for trial I1 < 0. ``s_tr`` deviator, ``out`` full stress."""
@@ -105,7 +105,7 @@ def _return_map(s_tr, i1_tr, ev_n, G, K, alpha, k, hcap, scale, out):
     return surface
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _softening_damage(kappa, e_cr, e_u):
     if kappa <= e_cr:
         return 0.0
@@ -114,7 +114,7 @@ def _softening_damage(kappa, e_cr, e_u):
     return 1.0 - e_cr * (e_u - kappa) / (kappa * (e_u - e_cr))
 
 
-@njit(cache=True)
+@kernel()
 def _concrete_update(prm, st, sig, D, Q, rate, dt, out):
     """One step of the concrete model: ``st`` is the particle's state row (updated in place),
     ``sig`` the current (damaged) stress, D the rate of deformation, Q the step's incremental
@@ -206,13 +206,13 @@ def _concrete_update(prm, st, sig, D, Q, rate, dt, out):
     st[S_WP] += _contract(out, deps_p)
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _g(e, phi):
     """Degraded normal strain: phi e while the crack is open (e > 0), e once it has closed."""
     return phi * e if e > 0.0 else e
 
 
-@njit(cache=True)
+@kernel()
 def _degrade(loc, eps, phi, lam, G):
     """Stress of the symmetrically degraded stiffness in the crack frame, in place:
 
@@ -237,7 +237,7 @@ def _degrade(loc, eps, phi, lam, G):
                 loc[a, b] *= phi[a] * phi[b]
 
 
-@njit(cache=True)
+@kernel()
 def _degraded_energy(loc, eps, phi, lam, G):
     """Strain energy density 1/2 g . C g + sum_(a != b) phi_a phi_b s_ab^2 / 4G (see _degrade),
     with ``loc`` the effective stress in the crack frame."""
@@ -252,7 +252,7 @@ def _degraded_energy(loc, eps, phi, lam, G):
     return w
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _contract(a, b):
     s = 0.0
     for i in range(3):

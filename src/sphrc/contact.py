@@ -8,10 +8,12 @@ normal force is conservative; its work is recorded so the energy balance stays c
 """
 
 import numpy as np
-from numba import njit, prange
+from numba import prange
+
+from .jit import kernel
 
 
-@njit(cache=True, parallel=True)
+@kernel(parallel=True)
 def _plane_contact(x, E, spacing, point, normal, kappa, f_contact):
     """Add the force of one rigid plane to f_contact; return the total force on the particles."""
     n = x.shape[0]
@@ -34,7 +36,7 @@ def _plane_contact(x, E, spacing, point, normal, kappa, f_contact):
     return fx, fy, fz
 
 
-@njit(cache=True, parallel=True)
+@kernel(parallel=True)
 def _round_contact(x, v, E, spacing, point, axis, radius, rim, kappa, mu, v_slip, f_contact):
     """Penalty contact with a rigid cylinder (axis through ``point`` along the unit ``axis``)
     or, with ``axis`` = 0, a sphere centred at ``point``; regularised Coulomb friction

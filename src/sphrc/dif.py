@@ -14,12 +14,13 @@ All are clipped below at 1 (never a reduction below the quasi-static rate).
 """
 
 import numpy as np
-from numba import njit
+
+from .jit import kernel
 
 TRANSITION_RATE = 30.0  # 1/s
 
 
-@njit(cache=True)
+@kernel()
 def _cdif(rate, fcu_mpa):
     if rate <= 30e-6:
         return 1.0
@@ -31,7 +32,7 @@ def _cdif(rate, fcu_mpa):
     return max(d, 1.0)
 
 
-@njit(cache=True)
+@kernel()
 def _tdif(rate, fcu_mpa):
     if rate <= 3e-6:
         return 1.0
@@ -43,7 +44,7 @@ def _tdif(rate, fcu_mpa):
     return max(d, 1.0)
 
 
-@njit(cache=True)
+@kernel()
 def _sdif(rate, fy):
     if rate <= 1e-4:
         return 1.0

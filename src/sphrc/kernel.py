@@ -8,13 +8,14 @@ with q = r / h and the 3-D normalisation sigma = 3 / (2 pi); support radius 2h.
 """
 
 import numpy as np
-from numba import njit
+
+from .jit import kernel
 
 SIGMA_3D = 3.0 / (2.0 * np.pi)
 SUPPORT = 2.0  # support radius in units of h
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _w(r, h):
     q = r / h
     if q < 1.0:
@@ -27,7 +28,7 @@ def _w(r, h):
     return SIGMA_3D / (h * h * h) * f
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _dwdr(r, h):
     q = r / h
     if q < 1.0:
@@ -40,7 +41,7 @@ def _dwdr(r, h):
     return SIGMA_3D / (h * h * h * h) * f
 
 
-@njit(cache=True)
+@kernel()
 def _w_array(r, h):
     out = np.empty_like(r)
     for k in range(r.size):
@@ -48,7 +49,7 @@ def _w_array(r, h):
     return out
 
 
-@njit(cache=True)
+@kernel()
 def _dwdr_array(r, h):
     out = np.empty_like(r)
     for k in range(r.size):

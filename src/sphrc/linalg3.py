@@ -1,17 +1,18 @@
 """Small 3x3 helpers for the jitted kernels (no allocation, no Python objects)."""
 
 import numpy as np
-from numba import njit
+
+from .jit import kernel
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _det(a):
     return (a[0, 0] * (a[1, 1] * a[2, 2] - a[1, 2] * a[2, 1])
             - a[0, 1] * (a[1, 0] * a[2, 2] - a[1, 2] * a[2, 0])
             + a[0, 2] * (a[1, 0] * a[2, 1] - a[1, 1] * a[2, 0]))
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _inv(a, out):
     """out = a^-1 by cofactors; returns det(a) (out is garbage when it is 0)."""
     d = _det(a)
@@ -28,14 +29,14 @@ def _inv(a, out):
     return d
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _matmul(a, b, out):
     for i in range(3):
         for j in range(3):
             out[i, j] = a[i, 0] * b[0, j] + a[i, 1] * b[1, j] + a[i, 2] * b[2, j]
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _sym_eigvals(a):
     """Eigenvalues (descending) of a symmetric 3x3 matrix, trigonometric closed form
     (Smith 1961, Commun. ACM 4(4):168)."""
@@ -58,7 +59,7 @@ def _sym_eigvals(a):
     return e0, 3.0 * q - e0 - e2, e2
 
 
-@njit(cache=True)
+@kernel()
 def _sym_eig(a, vals, vecs):
     """Eigen-decomposition of a symmetric 3x3 matrix by cyclic Jacobi rotations.
 
@@ -95,7 +96,7 @@ def _sym_eig(a, vals, vecs):
             vecs[r, k] = v[k, order[r]]
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _hughes_winget(Wsp, dt, Q):
     """Q = (I - dt/2 W)^-1 (I + dt/2 W): the orthogonal incremental rotation of the Jaumann
     rate (Hughes & Winget 1980), exact for invariants under any spin."""
@@ -111,7 +112,7 @@ def _hughes_winget(Wsp, dt, Q):
     _matmul(Ainv, B, Q)
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _rotate(T, Q, out):
     """out = Q T Q^T."""
     for a in range(3):

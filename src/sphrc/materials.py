@@ -15,8 +15,8 @@ principal value of D (equal to the applied rate in a uniaxial test).
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
+from .jit import kernel
 from .concrete import _concrete_update
 from .config import ConfigError
 from .linalg3 import _hughes_winget, _rotate, _sym_eigvals
@@ -95,7 +95,7 @@ class MaterialTable:
         return cls(model, params, params[index, P_E], c[index])
 
 
-@njit(cache=True)
+@kernel()
 def _update_stress(model, prm, st, sig, L, dt, out):
     """out = sigma after one step of the particle's model; ``st`` (its state row) updated."""
     D = np.empty((3, 3))

@@ -12,8 +12,9 @@ reflected; m = 0 is j itself. Images are never stored as particles.
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit, prange
+from numba import prange
 
+from .jit import kernel
 from .kernel import SUPPORT, _dwdr, _w
 
 
@@ -44,7 +45,7 @@ class NeighbourList:
                              self.grad0[sel])
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _reflect(x, m, planes, k):
     """Component k of the image of point x across the planes selected by mask m."""
     if (m >> k) & 1:
@@ -52,12 +53,12 @@ def _reflect(x, m, planes, k):
     return x[k]
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _sign(m, k):
     return -1.0 if (m >> k) & 1 else 1.0
 
 
-@njit(cache=True)
+@kernel()
 def _bin(X, lo, cell, dims):
     n = X.shape[0]
     ncell = dims[0] * dims[1] * dims[2]
@@ -80,7 +81,7 @@ def _bin(X, lo, cell, dims):
     return start, order
 
 
-@njit(cache=True, parallel=True)
+@kernel(parallel=True)
 def _search(X, h, lo, cell, dims, start, order, codes, planes, offsets, out_j, out_m, out_w, out_g, count_only):
     """Two-pass search: with count_only, fill offsets[i+1] with the pair count of particle i."""
     n = X.shape[0]
@@ -175,7 +176,7 @@ def build_neighbours(X, h, planes=(np.nan, np.nan, np.nan)):
     return NeighbourList(offsets, out_j, out_m, out_w, out_g)
 
 
-@njit(cache=True, parallel=True)
+@kernel(parallel=True)
 def _reverse(offsets, nbr, mirror):
     """For each pair k = (i, j, m) the index of (j, i, m) in j's list (-1 if absent)."""
     n = offsets.size - 1

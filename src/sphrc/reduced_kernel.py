@@ -13,8 +13,9 @@ reached, and it carries no tension. Central differences (leapfrog) with a fixed 
 """
 
 import numpy as np
-from numba import njit, prange
+from numba import prange
 
+from .jit import kernel
 from .dif import _sdif
 
 # columns of the measurement row a run returns
@@ -22,7 +23,7 @@ PEAK, TIME_TO_PEAK, RESIDUAL, PEAK_FORCE, IMPULSE, END_TIME, STEPS = range(7)
 NOUT = 7
 
 
-@njit(cache=True)
+@kernel()
 def _interp(x, xs, ys):
     """Piecewise-linear y(x) through (xs, ys), constant outside [xs[0], xs[-1]]."""
     if x <= xs[0]:
@@ -37,7 +38,7 @@ def _interp(x, xs, ys):
     return ys[k - 1] + w * (ys[k] - ys[k - 1])
 
 
-@njit(cache=True)
+@kernel()
 def _run(m1, v0, m2, g, cd, cf, ck, bd, bf, kb, rate_per_velocity, fy, dt, t_max, hist, every):
     """One drop from first contact until the weight leaves the rebounding beam (or ``t_max``);
     a second impact of the falling weight is not followed. Returns the measurement row; ``hist`` (rows: t, u1, u2, v1, v2, F_c, R)
@@ -101,7 +102,7 @@ def _run(m1, v0, m2, g, cd, cf, ck, bd, bf, kb, rate_per_velocity, fy, dt, t_max
     return out
 
 
-@njit(parallel=True, cache=True)
+@kernel(parallel=True)
 def _sweep(m1, v0, m2, g, cd, cf, ck, bd, bf, kb, rate_per_velocity, fy, dt, t_max):
     """_run for every (m1[i], v0[i]) pair, in parallel; rows of measurements."""
     n = m1.shape[0]

@@ -22,8 +22,8 @@ momentum is conserved and the bond work is recorded.
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
+from .jit import kernel
 from .bond import BP_KPERP, _bond_tau, bond_parameters
 from .dif import _sdif
 from .neighbours import _reflect, _sign
@@ -175,7 +175,7 @@ def _mls_weights(X, i, j, m, w, planes, h):
     return w * (P @ c)
 
 
-@njit(cache=True)
+@kernel()
 def _truss_forces(x, v, elem_a, elem_b, elem_mirror, planes, area, L0, elem_material, params,
                   elem_state, dt, f_out, e_int):
     """Axial forces of all truss elements added to f_out; stress work added to e_int.
@@ -236,7 +236,7 @@ def _truss_forces(x, v, elem_a, elem_b, elem_mirror, planes, area, L0, elem_mate
             f_out[b, 2] -= N * e2
 
 
-@njit(cache=True)
+@kernel()
 def _bond_forces(u, node, tangent, perim, kperp, offsets, bj, bm, phi, bparams, bstate, update, f_out):
     """Bond forces between every node and the concrete, added to f_out; returns the work
     increment of the bond forces on the particles (trapezoidal, 0 when not ``update``)."""

@@ -7,14 +7,14 @@ carries no stress any more (recorded as failed).
 """
 
 import numpy as np
-from numba import njit
 
+from .jit import kernel
 from .dif import _sdif
 from .linalg3 import _rotate
 from .state import P_EPS_F, P_FY, P_G, P_H, P_K, P_SRATE, S_DIF_C, S_EPSP, S_EQPS, S_FAILED, S_WP
 
 
-@njit(cache=True)
+@kernel()
 def _steel_update(prm, st, sig, D, Q, rate, dt, out):
     """One step of the steel model (see module docstring); ``st`` is updated in place,
     Q is the step's incremental rotation."""

@@ -27,22 +27,17 @@ current configuration.
 """
 
 import numpy as np
-from numba import njit, prange
+from numba import prange
 
+from .jit import kernel
 from .kernel import _dwdr
 from .linalg3 import _inv, _matmul, _sym_eigvals
 from .materials import _update_stress
 from .neighbours import _reflect, _sign
 from .state import S_DAMAGE
 
-# Fast-math without reassociation: contraction (FMA), reciprocal and signed-zero freedom only.
-# NaN/Inf still propagate, so an unstable run is detected. Reassociation let LLVM regroup sums
-# differently in a process that compiled the kernels and in one that loaded them from the cache:
-# results differed in the last bits (1e-10 relative). Without it they are identical, and no slower.
-FASTMATH = {"contract", "arcp", "nsz"}
 
-
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _solve(M, b, nrow):
     """Solve M y = b in place by Gaussian elimination with partial pivoting (M, b destroyed).
 
@@ -80,7 +75,7 @@ def _solve(M, b, nrow):
     return smallest
 
 
-@njit(cache=True, parallel=True)
+@kernel(parallel=True)
 def _gradient_weights(X, vol, offsets, nbr, mirror, w0, grad0, planes, h, quadratic, G, Gsum):
     """Per-pair gradient weights G (see module docstring) and Gsum_i = sum_j G_ij.
 
@@ -158,7 +153,7 @@ def _gradient_weights(X, vol, offsets, nbr, mirror, w0, grad0, planes, h, quadra
     return status
 
 
-@njit(cache=True, parallel=True, fastmath=FASTMATH)
+@kernel(parallel=True, fastmath=True)
 def _deformation(u, v, offsets, nbr, mirror, G, F, L, J):
     """F, L = dF/dt F^-1 and J = det F of every particle from displacements u; returns min J."""
     n = u.shape[0]
@@ -227,7 +222,7 @@ def _deformation(u, v, offsets, nbr, mirror, G, F, L, J):
     return jmin
 
 
-@njit(cache=True, parallel=True)
+@kernel(parallel=True)
 def _stress_update(stress, L, F, J, vol, material, model, params, state, dt, active, P, e_int):
     """Constitutive update of every ``active`` (continuum) particle, P = J sigma F^-T, and the
     stress work e_int."""
@@ -252,7 +247,7 @@ def _stress_update(stress, L, F, J, vol, material, model, params, state, dt, act
         stress[i] = new
 
 
-@njit(cache=True, parallel=True, fastmath=FASTMATH)
+@kernel(parallel=True, fastmath=True)
 def _forces(X, x, v, mass, vol, rho0, J, F, P, E, c, offsets, nbr, mirror, w0, Grev, Gsum, planes,
             h, alpha_hg, hg_scale, av_alpha, av_beta, f_stress, f_hg, f_av):
     """Pair forces on every particle: stress divergence, hourglass control (its stiffness
@@ -341,7 +336,7 @@ def _forces(X, x, v, mass, vol, rho0, J, F, P, E, c, offsets, nbr, mirror, w0, G
         f_av[i, 2] = fa2
 
 
-@njit(cache=True, parallel=True)
+@kernel(parallel=True)
 def _accelerate(mass, f_stress, f_hg, f_av, f_contact, f_rebar, gravity, a):
     n = mass.shape[0]
     for i in prange(n):
@@ -350,7 +345,7 @@ def _accelerate(mass, f_stress, f_hg, f_av, f_contact, f_rebar, gravity, a):
                 + gravity[k]
 
 
-@njit(cache=True, parallel=True)
+@kernel(parallel=True)
 def _kick(v, a, half_dt, bc_mask, bc_velocity):
     n = v.shape[0]
     for i in prange(n):
@@ -361,7 +356,7 @@ def _kick(v, a, half_dt, bc_mask, bc_velocity):
                 v[i, k] += half_dt * a[i, k]
 
 
-@njit(cache=True, parallel=True)
+@kernel(parallel=True)
 def _drift(X, u, x, v, dt):
     n = x.shape[0]
     for i in prange(n):
@@ -370,7 +365,7 @@ def _drift(X, u, x, v, dt):
             x[i, k] = X[i, k] + u[i, k]
 
 
-@njit(cache=True, parallel=True)
+@kernel(parallel=True)
 def _work_rates(v, a, mass, gravity, f_hg, f_av, f_contact, bc_mask):
     """Power of hourglass, viscous, contact and gravity forces (sum_i f_i . v_i) and of the
     reactions that hold prescribed velocity components (-m_i a_i . v_i over those)."""
@@ -391,7 +386,7 @@ def _work_rates(v, a, mass, gravity, f_hg, f_av, f_contact, bc_mask):
     return p_hg, p_av, p_c, p_g, p_bc
 
 
-@njit(cache=True, parallel=True)
+@kernel(parallel=True)
 def _stable_dt(v, c, h, cfl):
     """dt = CFL min_i h / (c_i + |v_i|)."""
     n = v.shape[0]
@@ -401,7 +396,7 @@ def _stable_dt(v, c, h, cfl):
     return cfl * h / s
 
 
-@njit(cache=True)
+@kernel()
 def _first_nonfinite(x, v, stress):
     """Index of the first particle with a non-finite position, velocity or stress, else -1."""
     for i in range(x.shape[0]):
@@ -415,7 +410,7 @@ def _first_nonfinite(x, v, stress):
     return -1
 
 
-@njit(cache=True, parallel=True)
+@kernel(parallel=True)
 def _min_pair_distance(x, offsets, nbr, mirror):
     """Smallest current distance between real neighbour pairs (images excluded)."""
     n = x.shape[0]
@@ -430,7 +425,7 @@ def _min_pair_distance(x, offsets, nbr, mirror):
     return dmin
 
 
-@njit(cache=True, parallel=True)
+@kernel(parallel=True)
 def _kinetic_energy(mass, v):
     e = 0.0
     for i in prange(mass.shape[0]):
@@ -438,7 +433,7 @@ def _kinetic_energy(mass, v):
     return e
 
 
-@njit(cache=True, parallel=True)
+@kernel(parallel=True)
 def _damage_scale(state, active, floor, out):
     """max(1 - largest damage, floor) of each continuum particle (the hourglass stiffness
     factor)."""
@@ -447,7 +442,7 @@ def _damage_scale(state, active, floor, out):
         out[i] = max(1.0 - d, floor) if active[i] else 0.0
 
 
-@njit(cache=True, parallel=True)
+@kernel(parallel=True)
 def _principal_stress_range(stress):
     """Largest and smallest principal stress over all particles, Pa."""
     hi = -np.inf
