@@ -307,7 +307,8 @@ def plot_comparison(table, png, pdf):
     x = np.arange(len(drops))
     sph = sorted([c for c in table.columns if c.startswith("sph_dx")], key=lambda c: -float(c[6:-2]))
     fixed = {"specimen", "drop_height_m", "quantity", "unit", "measured_mean", "measured_min", "measured_max",
-             "tests", "sph_error_percent", "converged", "source", "2dof"}
+             "tests", "sph_error_percent", "converged", "source", "2dof", "viscosity_share_percent",
+             "hourglass_share_percent"}
     others = [c for c in table.columns if c not in fixed and not c.startswith("sph_dx") and not c.endswith("error_percent")]
     with plt.rc_context(STYLE):
         fig, axes = plt.subplots(1, 4, figsize=(15, 3.6), constrained_layout=True)

@@ -26,10 +26,24 @@ def _error(value, reference):
     return 100 * (value / reference - 1) if np.isfinite(reference) and reference != 0 else np.nan
 
 
+def device_shares(run):
+    """Per cent of the input (drop energy + gravity work) that the numerical devices took by
+    the end of a run: artificial viscosity and hourglass control."""
+    def last(name):  # the last recorded value (NaN after an early stop)
+        values = run[name].values
+        values = values[np.isfinite(values)]
+        return values[-1] if len(values) else np.nan
+
+    work = float(run.drop_energy) + last("gravity_work")
+    return {"viscosity_share_percent": -100 * last("viscous_work") / work,
+            "hourglass_share_percent": -100 * last("hourglass_work") / work}
+
+
 def comparison_table(study, measurements, reduced=None, published=None):
     """One row per drop and quantity (``COMPARED``): measured mean, smallest and largest single
     test, SPH at each spacing (column ``sph_dx<mm>``) and its error, the finest spacing's error,
-    ``converged``, the 2DOF value and error, and each published model's value and error."""
+    ``converged``, the finest run's viscosity and hourglass shares of the input, the 2DOF value
+    and error, and each published model's value and error."""
     rows = []
     spacings = sorted(study.spacing.values)
     for sp in study.specimen.values:
@@ -47,7 +61,8 @@ def comparison_table(study, measurements, reduced=None, published=None):
                 for dx in spacings[::-1]:
                     row[f"sph_dx{dx * 1e3:g}mm"] = float(runs[var].sel(spacing=dx)) * scale
                 fine = float(runs[var].sel(spacing=spacings[0])) * scale
-                row.update(sph_error_percent=_error(fine, mean * scale), converged=bool(converged))
+                row.update(sph_error_percent=_error(fine, mean * scale), converged=bool(converged),
+                           **device_shares(runs.sel(spacing=spacings[0])))
                 if reduced is not None and var in reduced:
                     v = float(reduced[var].sel(specimen=sp, drop_height=h)) * scale
                     row.update({"2dof": v, "2dof_error_percent": _error(v, mean * scale)})
