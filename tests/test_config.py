@@ -66,3 +66,15 @@ def test_enumerations_and_defaults_live_in_the_schemas():
     assert workflow["properties"]["study"]["properties"]["model"]["enum"] == list(MODELS) == list(FACTOR)
     assert "enum" not in load_schema("specimen")["properties"]["longitudinal_bars"]["items"]["properties"]["size"]
     assert schema_default("case", "solver.cfl") == 0.3 and schema_default("case", "solver.smoothing_length_ratio") == 1.2
+
+
+def test_the_impact_solver_defaults_come_from_the_impact_schema():
+    from sphrc.config import load_schema
+    from sphrc.impact import load_impact_case
+
+    root = Path(__file__).parents[1]
+    case = load_impact_case(root / "examples/impacts/S1616_H1.2_dx25.yaml")
+    case["specimen"] = str(root / case["specimen"])
+    x = load_schema("impact")["properties"]["solver"]["x-defaults"]
+    assert case["solver"]["contact_stiffness"] == x["contact_stiffness"] == 10.0
+    assert load_schema("case")["properties"]["solver"]["properties"]["contact_stiffness"]["default"] == 1.0

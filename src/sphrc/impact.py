@@ -32,9 +32,10 @@ def load_impact_case(path_or_dict):
     c = load_yaml(path_or_dict) if not isinstance(path_or_dict, dict) else copy.deepcopy(path_or_dict)
     schema = load_schema("impact")
     case_schema = load_schema("case")
-    schema["properties"]["solver"] = dict(case_schema["properties"]["solver"])
-    schema["properties"]["time"] = case_schema["properties"]["time"]
-    c.setdefault("solver", {}).setdefault("contact_stiffness", 10.0)
+    solver = case_schema["properties"]["solver"]
+    for key, value in schema["properties"]["solver"]["x-defaults"].items():  # the impact defaults
+        solver["properties"][key]["default"] = value
+    schema["properties"]["solver"], schema["properties"]["time"] = solver, case_schema["properties"]["time"]
     validate(c, schema)
     if c["time"]["output_interval"] > c["time"]["end"]:
         raise ConfigError(f"config key 'time.output_interval' = {c['time']['output_interval']} is not "

@@ -27,5 +27,5 @@ properties:
     items: {type: number, minimum: 0}
     default: []
     description: "Times (s) at which particle fields are saved (netCDF and a ParaView .pvd series)."
-  solver: {type: object, default: {}, description: "As in a case; contact_stiffness defaults to 10 here (converged, see the Hertz test)."}
+  solver: {type: object, default: {}, x-defaults: {contact_stiffness: 10.0}, description: "As in a case (case.schema.yaml), with the defaults of x-defaults replacing the case's: contact_stiffness 10 (converged, see the Hertz test)."}
   time: {type: object, description: "As in a case: end and output_interval, s."}
