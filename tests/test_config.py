@@ -74,7 +74,6 @@ def test_the_impact_solver_defaults_come_from_the_impact_schema():
 
     root = Path(__file__).parents[1]
     case = load_impact_case(root / "examples/impacts/S1616_H1.2_dx25.yaml")
-    case["specimen"] = str(root / case["specimen"])
     x = load_schema("impact")["properties"]["solver"]["x-defaults"]
     assert case["solver"]["contact_stiffness"] == x["contact_stiffness"] == 10.0
     assert load_schema("case")["properties"]["solver"]["properties"]["contact_stiffness"]["default"] == 1.0
