@@ -11,6 +11,7 @@ study:
   measurement: {deflection: mid_height_relative_to_support, force: weight_deceleration, frame_interval: 2.0e-4}
   end_time: 0.04
   residual_window: 0.01
+sensitivity_base: S-base
 results_dir: results/sensitivity
 specimen_dir: resources/specimens/chalmers-sensitivity
 materials_file: resources/materials_chalmers2018_sensitivity.yaml

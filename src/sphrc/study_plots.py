@@ -332,3 +332,25 @@ def plot_comparison(table, png, pdf):
             a.set_ylim(bottom=0)
         axes[0].legend(fontsize=6)
         _save(fig, png, pdf)
+
+
+def plot_sensitivity(ds, base, png, pdf):
+    """Change of the peak and residual mid-span deflection (per cent of the ``base`` specimen's,
+    finest spacing, first drop height) for every other specimen of a sensitivity study."""
+    fine = _finest(ds).isel(drop_height=0)
+    ref = fine.sel(specimen=base)
+    names = [str(s) for s in fine.specimen.values if str(s) != base]
+    y = np.arange(len(names))
+    with plt.rc_context(STYLE):
+        fig, a = plt.subplots(figsize=(6.4, 0.45 * len(names) + 1.4), constrained_layout=True)
+        for k, (var, label) in enumerate([("peak_midspan_displacement", "peak"),
+                                          ("residual_midspan_displacement", "residual")]):
+            change = [100 * (float(fine[var].sel(specimen=n)) / float(ref[var]) - 1) for n in names]
+            a.barh(y + (k - 0.5) * 0.38, change, height=0.36, color=f"C{k}",
+                   label=f"{label} ({float(ref[var]) * 1e3:.1f} mm for {base})")
+        a.axvline(0, color="k", lw=0.8)
+        a.set_yticks(y, names)
+        a.set(xlabel="change against the base case (%)",
+              title=f"Sensitivity, H = {float(fine.drop_height):g} m, dx = {float(fine.spacing) * 1e3:g} mm")
+        a.legend(fontsize=7)
+        _save(fig, png, pdf)

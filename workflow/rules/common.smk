@@ -17,6 +17,9 @@ EXPERIMENTS = {key: config["experiments"].get(key, f"resources/experiments/{key}
 VERIFICATION = config["verification"]
 VERIFICATION_SPACING = {label(dx, "mm"): dx for dx in VERIFICATION["spacings"]}
 
+if config.get("sensitivity_base") and config["sensitivity_base"] not in SPECIMENS:
+    raise ConfigError(f"config key 'sensitivity_base' = {config['sensitivity_base']!r} is not allowed: "
+                      f"must be one of study.specimens {list(SPECIMENS)}")
 for name, path in SPECIMENS.items():
     if not Path(path).is_file():
         raise ConfigError(f"config key 'study.specimens' = {name!r} is not allowed: no file {path} "
@@ -92,6 +95,8 @@ def study_figures():
     names += [f"damage_{s}" for s in SPECIMENS]
     if len(SPACINGS) > 1:
         names.append("convergence")
+    if config.get("sensitivity_base"):
+        names.append("sensitivity")
     return (expand(f"{RESULTS}/figures/study/{{name}}.{{ext}}", name=names, ext=["png", "pdf"])
             + expand(f"{RESULTS}/figures/design/{{specimen}}.{{ext}}", specimen=list(SPECIMENS), ext=["png", "pdf"]))
 

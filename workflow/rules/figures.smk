@@ -47,3 +47,26 @@ rule plot_damage:
         "../envs/sphrc.yaml"
     script:
         "../scripts/plot_damage.py"
+
+
+rule plot_sensitivity:
+    message:
+        "Sensitivity figure against {}".format(config.get("sensitivity_base"))
+    input:
+        f"{RESULTS}/study/histories.nc",
+    output:
+        png=report(f"{RESULTS}/figures/study/sensitivity.png", caption="../report/sensitivity.rst", category="Study"),
+        pdf=f"{RESULTS}/figures/study/sensitivity.pdf",
+    params:
+        base=config.get("sensitivity_base"),
+    log:
+        f"{RESULTS}/logs/plot_sensitivity.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/plot_sensitivity.tsv"
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    conda:
+        "../envs/sphrc.yaml"
+    script:
+        "../scripts/plot_sensitivity.py"

@@ -103,6 +103,7 @@ properties:
         maxItems: 2
         default: [60, 60]
         description: "Grid points along mass and speed (their product is the number of 2DOF runs)."
+  sensitivity_base: {type: string, description: "A specimen of the study that the others are variants of: draws the change of their peak and residual deflection against it (figures/study/sensitivity). Optional."}
   results_dir: {type: string, default: results, description: "Directory of every output of the study: specimens, cases, runs, study netCDF, figures, report, logs and benchmarks. Give each study its own."}
   specimen_dir: {type: string, default: resources/specimens, description: "Directory of the specimen files."}
   materials_file: {type: string, default: resources/materials.yaml, description: "Materials file (materials + provenance) the specimens name."}
