@@ -166,3 +166,17 @@ def test_comparison_errors_on_synthetic_data(tmp_path):
     assert row.converged
     write_comparison(table, tmp_path / "c.md", tmp_path / "c.csv", "test")
     assert "model A" in (tmp_path / "c.md").read_text()
+
+
+def test_sensitivity_figure(tmp_path):
+    """The sensitivity figure draws one pair of bars per variant: the synthetic runs are equal,
+    so every change is 0 %."""
+    import matplotlib.image
+
+    from test_study import study
+
+    from sphrc.study_plots import plot_sensitivity
+
+    png = tmp_path / "s.png"
+    plot_sensitivity(study(), "S1616", png, tmp_path / "s.pdf")
+    assert matplotlib.image.imread(png).std() > 0.01 and (tmp_path / "s.pdf").read_bytes()[:4] == b"%PDF"
