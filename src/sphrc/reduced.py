@@ -107,10 +107,13 @@ def solve(model, v0, record_interval=None, t_max=0.5, fraction=0.1):
     return _measurements(out, dt), (hist[:n] if record_interval else None)
 
 
+COLUMNS = {"peak_midspan_displacement": PEAK, "time_to_peak_displacement": TIME_TO_PEAK,
+           "residual_midspan_displacement": RESIDUAL, "peak_impact_force": PEAK_FORCE, "impact_impulse": IMPULSE}
+
+
 def _measurements(out, dt):
-    return {"peak_midspan_displacement": out[PEAK], "time_to_peak_displacement": out[TIME_TO_PEAK],
-            "residual_midspan_displacement": out[RESIDUAL], "peak_impact_force": out[PEAK_FORCE],
-            "impact_impulse": out[IMPULSE], "end_time": out[END_TIME], "steps": int(out[STEPS]), "time_step": dt}
+    return {**{name: out[col] for name, col in COLUMNS.items()}, "end_time": out[END_TIME],
+            "steps": int(out[STEPS]), "time_step": dt}
 
 
 def sweep(model, masses, speeds, t_max=0.5, fraction=0.1):
@@ -121,10 +124,7 @@ def sweep(model, masses, speeds, t_max=0.5, fraction=0.1):
     dt = np.array([model.time_step(m, fraction) for m in np.unique(m1)])[np.searchsorted(np.unique(m1), m1)]
     out = _sweep(m1, v0, *model._args(), dt, t_max)
     shape = np.broadcast(masses, speeds).shape
-    return {name: out[:, col].reshape(shape) for name, col in
-            (("peak_midspan_displacement", PEAK), ("time_to_peak_displacement", TIME_TO_PEAK),
-             ("residual_midspan_displacement", RESIDUAL), ("peak_impact_force", PEAK_FORCE),
-             ("impact_impulse", IMPULSE))}
+    return {name: out[:, col].reshape(shape) for name, col in COLUMNS.items()}
 
 
 # --- the model of a specimen ----------------------------------------------------------------
