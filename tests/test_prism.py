@@ -44,7 +44,7 @@ def test_one_crack_dissipates_the_fracture_energy_and_then_carries_nothing(dx, w
     # step in which the crack starts). The mean stress F/A peaks lower (0.91-0.93 f_t):
     # the crack starts at the stress concentration next to the held end layer. The hourglass
     # damage floor is off here: at its default 0.25 it bridges the open crack (0.24 f_t left
-    # at 10 mm), see the README.
+    # at 10 mm), see docs/method.md.
     sim, peak = pulled_prism(dx, width=width)
     p, mat = sim.particles, sim.case["material"]
     ft, gf = mat["tensile_strength"], mat["fracture_energy"]

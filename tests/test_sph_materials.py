@@ -26,7 +26,7 @@ def compressed_cube(material, rate, strain, n=6, dx=0.01):
         "time": {"end": strain / rate, "output_interval": strain / rate},
         # hourglass control off: its elastic stiffness resists plastic flow (at the default
         # alpha = 1 the cube peaks 13 % above f'c and the steel plateau lies 5 % above f_y, a
-        # known limit of the control, README); these tests check the material models
+        # known limit of the control, docs/method.md); these tests check the material models
         "solver": {"hourglass_coefficient": 0.0},
     }
     sim = Simulation(case)

@@ -241,7 +241,7 @@ properties:
         default: 0.25
         minimum: 0
         maximum: 1
-        description: "Smallest factor on a damaged particle's hourglass stiffness, max(1 - d, floor). At 0 a fully cracked particle has no hourglass control left and only the artificial viscosity holds it: in S1616 at 1.2 m and 25 mm the viscosity then took 37 % of the input, at 0.25 about 9 % (ASSUMED numerical choice, see the README)."
+        description: "Smallest factor on a damaged particle's hourglass stiffness, max(1 - d, floor). At 0 a fully cracked particle has no hourglass control left and only the artificial viscosity holds it: in S1616 at 1.2 m and 25 mm the viscosity then took 37 % of the input, at 0.25 about 9 % (ASSUMED numerical choice, see docs/method.md)."
       crack_band_factor:
         type: number
         default: 2.0
