@@ -71,6 +71,7 @@ def reference(tmp_path_factory):
     return case, tmp / "ref.nc", steps
 
 
+@pytest.mark.slow
 @pytest.mark.xdist_group("checkpoint_reference")
 def test_two_identical_runs_give_identical_variables(reference, tmp_path):
     case, ref, _ = reference
@@ -78,6 +79,7 @@ def test_two_identical_runs_give_identical_variables(reference, tmp_path):
     assert_same_variables(ref, tmp_path / "again.nc")
 
 
+@pytest.mark.slow
 @pytest.mark.xdist_group("checkpoint_reference")
 def test_sigkill_at_half_then_restart_gives_identical_histories(reference, tmp_path):
     case, ref, steps = reference
@@ -98,6 +100,7 @@ def test_sigkill_at_half_then_restart_gives_identical_histories(reference, tmp_p
     assert not Path(f"{out}.checkpoint").exists()  # removed once the output is written
 
 
+@pytest.mark.slow
 @pytest.mark.xdist_group("checkpoint_reference")
 def test_sigterm_checkpoints_and_an_edited_config_is_refused(reference, tmp_path):
     case, ref, _ = reference
@@ -123,6 +126,7 @@ def test_sigterm_checkpoints_and_an_edited_config_is_refused(reference, tmp_path
     assert_same_variables(ref, out)
 
 
+@pytest.mark.slow
 def test_no_partial_output_from_a_run_killed_while_writing(tmp_path):
     # snapshots every 0.1 ms make the output large enough that writing it takes a while
     case = impact_case(tmp_path, end=0.002, output_interval=1e-4)

@@ -5,6 +5,8 @@ import pytest
 
 from sphrc.simulation import Simulation
 
+pytestmark = pytest.mark.slow  # sphere-on-block impacts at several penalty stiffnesses
+
 E, NU, RHO = 1e9, 0.3, 1000.0
 R, V, DX = 0.05, 5.0, 1e-3
 A = 5 * DX  # Hertz contact radius: the patch spans five spacings (acceptance)

@@ -143,9 +143,9 @@ def test_ci_study_figures_and_summary(ci_study):
                                   "impact_impulse_Ns", "measured_peak_midspan_displacement_mm",
                                   "peak_displacement_2dof_mm", "residual_displacement_2dof_mm"} <= set(summary.columns)
     with xr.open_dataset(ci_study / CI_RESULTS / "study" / "reduced.nc") as reduced:
-        assert_allclose(summary.peak_displacement_2dof_mm,
+        assert_allclose(summary.peak_displacement_2dof_mm,  # the CSV keeps 6 significant digits
                         [float(reduced.peak_midspan_displacement.sel(specimen=r.specimen, drop_height=r.drop_height_m)) * 1e3
-                         for r in summary.itertuples()])
+                         for r in summary.itertuples()], rtol=1e-5)
     text = (ci_study / CI_RESULTS / "report" / "summary.md").read_text()
     assert "## Comparisons without a measured value" in text and "peak_midspan_displacement" in text
 
