@@ -4,7 +4,6 @@ like-for-like measurements and the comparison machinery."""
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 import pytest
 import xarray as xr
 import yaml

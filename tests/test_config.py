@@ -77,3 +77,11 @@ def test_the_impact_solver_defaults_come_from_the_impact_schema():
     x = load_schema("impact")["properties"]["solver"]["x-defaults"]
     assert case["solver"]["contact_stiffness"] == x["contact_stiffness"] == 10.0
     assert load_schema("case")["properties"]["solver"]["properties"]["contact_stiffness"]["default"] == 1.0
+
+
+def test_measurement_defaults_of_the_library_and_the_workflow_schema_agree():
+    from sphrc.study import MEASUREMENT
+
+    workflow = load_yaml(Path(__file__).parents[1] / "workflow/schemas/config.schema.yaml")
+    props = workflow["properties"]["study"]["properties"]["measurement"]["properties"]
+    assert {k: v["default"] for k, v in props.items()} == MEASUREMENT
