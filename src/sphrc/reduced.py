@@ -162,7 +162,8 @@ def specimen_model(spec, materials, options=None, gravity=9.81):
         _, eps_top = section.moment(cap["kappa_y"])
         c = -eps_top / cap["kappa_y"]  # neutral-axis depth at first yield
         rate = 4 * (bottom.depth - c) / (L * d)
-    model = TwoDOF(float(st["mass"]), m2, contact, Spring.bilinear(k_beam, R_beam), gravity, rate, fy, L)
+    model = TwoDOF(float(st["mass"]), m2, contact, Spring.bilinear(k_beam, R_beam),
+                   gravity if opt["gravity"] else 0.0, rate, fy, L)
     derived = {"beam_equivalent_mass_kg": m2, "load_mass_factor": K_LM, "beam_stiffness_N_m": k_beam,
                "beam_resistance_N": R_beam, "yield_moment_Nm": cap["M_y"], "plastic_moment_Nm": cap["M_u"],
                "flexural_rigidity_Nm2": EI, "crushing_pressure_Pa": p_c,
@@ -184,8 +185,6 @@ def case_model(case):
     g = float(np.linalg.norm(c["gravity"]))
     opt = load_options(c.get("reduced"))
     model, derived = specimen_model(spec, load_yaml(c["materials"])["materials"], opt, g)
-    if not opt["gravity"]:
-        model.gravity = 0.0
     return model, impact_speed(c), derived, opt
 
 
@@ -248,8 +247,6 @@ def design_sweep(spec, materials, options, mass_range, speed_range, points, grav
     impact speed, on a points[0] x points[1] grid, as a Dataset."""
     model, derived = specimen_model(spec, materials, options, gravity)
     opt = load_options(options)
-    if not opt["gravity"]:
-        model.gravity = 0.0
     masses = np.linspace(*mass_range, points[0]) * model.m1
     speeds = np.linspace(*speed_range, points[1])
     M, V = np.meshgrid(masses, speeds, indexing="ij")

@@ -185,10 +185,10 @@ def build_specimen(spec, materials, spacing, model="quarter", h_ratio=1.2):
             pts, ds = line_points(np.array([x0, y, z]), np.array([x_end, y, z]), spacing)
             add(pts, ds, layer, BAR_KIND, {"name": f"{layer['face']}-{k}", "y": float(y), "z": z},
                 f"longitudinal_bars.{n}", np.array([1.0, 0.0, 0.0]), mirror_start=1 if model != "full" else 0)
-    st = spec.get("stirrups", {"axis_cover": 0.0, "first": 1.0, "spacing": 1.0})
-    ac = st["axis_cover"]
+    st = spec.get("stirrups")  # optional
+    ac = st["axis_cover"] if st else 0.0
     ys, zs = b / 2 - ac, (ac, d - ac)
-    xs = np.arange(st["first"], x_end + 1e-12, st["spacing"]) if "stirrups" in spec else np.zeros(0)
+    xs = np.arange(st["first"], x_end + 1e-12, st["spacing"]) if st else np.zeros(0)
     xs = np.concatenate([-xs[::-1], xs]) if model == "full" else xs
     for k, x in enumerate(xs):
         legs = [((-ys, zs[0]), (ys, zs[0])), ((ys, zs[0]), (ys, zs[1])),

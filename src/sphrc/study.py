@@ -34,7 +34,6 @@ def run_case(study, specimen_file, drop_height, spacing, materials_file, name, p
         "spacing": float(spacing),
         "snapshots": list(study["snapshots"]),
         "solver": dict(study["solver"]),
-        "reduced": dict(study.get("reduced", {})),
         "time": {"end": float(study["end_time"]), "output_interval": float(study["output_interval"])},
     }
     if particles is not None:

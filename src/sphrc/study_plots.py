@@ -278,10 +278,10 @@ def plot_design_chart(sweep, study, measurements, png, pdf):
                                               ("support_rotation", 1.0, "degree")]):
             cs = a.contour(M, V, sweep[var].values.T * scale, levels=10, colors="C0", linewidths=0.8)
             a.clabel(cs, fontsize=6, fmt="%g")
-            mass = float(sweep.attrs.get("striker_mass_kg", np.nan))
+            mass = float(sweep.attrs["striker_mass_kg"])
             for h in fine.drop_height.values:
                 run = fine.sel(drop_height=h)
-                a.plot(mass if np.isfinite(mass) else np.nan, float(run.impact_speed), "s", color="C3", ms=4)
+                a.plot(mass, float(run.impact_speed), "s", color="C3", ms=4)
                 a.annotate(f"SPH {float(run.peak_midspan_displacement) * 1e3:.1f} mm", (mass, float(run.impact_speed)),
                            fontsize=6, color="C3", xytext=(4, 2), textcoords="offset points")
             for m, v, peak in marks:

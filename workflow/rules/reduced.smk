@@ -11,7 +11,7 @@ rule reduced_impact:
     output:
         f"{RESULTS}/reduced/{{specimen}}/H{{height}}.nc",
     params:
-        case=lambda w: impact_case(w.specimen, w.height, next(iter(SPACINGS))),
+        case=lambda w: {**impact_case(w.specimen, w.height, next(iter(SPACINGS))), "reduced": STUDY["reduced"]},
     log:
         f"{RESULTS}/logs/reduced_impact/{{specimen}}_H{{height}}.log",
     benchmark:
