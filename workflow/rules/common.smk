@@ -14,6 +14,7 @@ HEIGHTS = {label(h, "m"): h for h in STUDY["drop_heights"]}
 SPACINGS = {label(dx, "mm"): dx for dx in STUDY["spacings"]}
 EXPERIMENTS = {key: config["experiments"].get(key, f"resources/experiments/{key}.csv")
                for key in ("measurements", "histories")}
+PARTICLES = f"{RESULTS}/specimens/{{specimen}}/dx{{dx}}.nc"  # a specimen's particles at one spacing
 VERIFICATION = config["verification"]
 VERIFICATION_SPACING = {label(dx, "mm"): dx for dx in VERIFICATION["spacings"]}
 

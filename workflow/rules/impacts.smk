@@ -8,7 +8,7 @@ rule generate_specimen:
         specimen=lambda w: SPECIMENS[w.specimen],
         materials=config["materials_file"],
     output:
-        particles=f"{RESULTS}/specimens/{{specimen}}/dx{{dx}}.nc",
+        particles=PARTICLES,
         png=report(f"{RESULTS}/figures/specimens/{{specimen}}_dx{{dx}}.png", caption="../report/specimen.rst",
                    category="Specimens", subcategory="{specimen}"),
     params:
@@ -34,11 +34,13 @@ rule prepare_impact:
     input:
         specimen=lambda w: SPECIMENS[w.specimen],
         materials=config["materials_file"],
-        particles=f"{RESULTS}/specimens/{{specimen}}/dx{{dx}}.nc",
+        particles=PARTICLES,
     output:
         f"{RESULTS}/cases/{{specimen}}/H{{height}}_dx{{dx}}.yaml",
     params:
-        case=lambda w, input: impact_case(w.specimen, w.height, w.dx, input.particles),
+        # from the wildcards, not from `input`: Snakemake's params trigger ignores params
+        # derived from input, and a study edit (end time, solver) must re-run the case
+        case=lambda w: impact_case(w.specimen, w.height, w.dx, PARTICLES.format(specimen=w.specimen, dx=w.dx)),
     log:
         f"{RESULTS}/logs/prepare_impact/{{specimen}}_H{{height}}_dx{{dx}}.log",
     benchmark:
@@ -57,7 +59,7 @@ rule simulate_impact:
         "SPH run {wildcards.specimen} H = {wildcards.height}, dx = {wildcards.dx}"
     input:
         case=f"{RESULTS}/cases/{{specimen}}/H{{height}}_dx{{dx}}.yaml",
-        particles=f"{RESULTS}/specimens/{{specimen}}/dx{{dx}}.nc",
+        particles=PARTICLES,
     output:
         f"{RESULTS}/runs/{{specimen}}/H{{height}}_dx{{dx}}.nc",
     params:
