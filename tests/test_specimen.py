@@ -91,8 +91,50 @@ def test_a_bar_outside_the_section_is_refused_with_its_key():
     # regression: a bar whose axis lay outside the section used to be dropped without a word
     spec = load_yaml(ROOT / "resources" / "specimens" / "S1616.yaml")
     spec["longitudinal_bars"][1]["axis_depth"] = 0.3  # a bottom bar 50 mm above the beam
-    with pytest.raises(ConfigError, match=r"'longitudinal_bars.1'.*bottom-1 leaves the modelled part"):
+    with pytest.raises(ConfigError, match=r"'longitudinal_bars.1.axis_depth' = 0.3 is not allowed: a 15.9 mm bar"):
         build_specimen(spec, MATERIALS, 0.025)
+
+
+def _s1616(**edits):
+    """S1616 with ``edits``: {"section.key": value} (a list index as a key part)."""
+    spec = load_yaml(ROOT / "resources" / "specimens" / "S1616.yaml")
+    for path, value in edits.items():
+        *parents, last = path.split(".")
+        node = spec
+        for part in parents:
+            node = node[int(part)] if part.isdigit() else node[part]
+        node[int(last) if last.isdigit() else last] = value
+    return spec
+
+
+@pytest.mark.parametrize("edits, message", [
+    # a bar poking out of the bottom face (D16: radius 7.95 mm)
+    ({"longitudinal_bars.1.axis_depth": 0.005}, r"'longitudinal_bars.1.axis_depth' = 0.005 is not allowed"),
+    ({"longitudinal_bars.1.side_axis": 0.005}, r"'longitudinal_bars.1.side_axis' = 0.005 is not allowed"),
+    # two bars of one layer 10 mm apart (D16: 15.9 mm needed)
+    ({"longitudinal_bars.1.count": 2, "longitudinal_bars.1.side_axis": 0.07},
+     r"'longitudinal_bars.1' is not allowed: bars of 'longitudinal_bars.1' overlap \(axes 10.0 mm apart"),
+    # a bottom layer drawn onto the top one
+    ({"longitudinal_bars.1.axis_depth": 0.205}, r"a bar of 'longitudinal_bars.0' and one of 'longitudinal_bars.1' overlap"),
+    ({"stirrups.axis_cover": 0.003}, r"'stirrups.axis_cover' = 0.003 is not allowed: a 9.53 mm stirrup"),
+    ({"stirrups.axis_cover": 0.08}, r"'stirrups.axis_cover' = 0.08 is not allowed"),
+    ({"stirrups.first": 0.9}, r"'stirrups.first' = 0.9 is not allowed"),
+    # a support of 0.2 m radius at 0.7 m reaches past the end at 0.85 m
+    ({"supports.radius": 0.2}, r"'supports.radius' = 0.2 is not allowed: .* beyond the beam's end at 0.85"),
+    ({"striker.diameter": 0.16}, r"'striker.diameter' = 0.16 is not allowed: the striker would bear beyond"),
+])
+def test_every_geometric_impossibility_is_refused_with_its_key(edits, message):
+    with pytest.raises(ConfigError, match=message):
+        load_specimen(_s1616(**edits))
+
+
+def test_a_spacing_too_coarse_to_place_a_bar_is_refused():
+    # the stirrup axis 30 mm inside the faces: spacings up to 60 mm place it among the particles
+    build_specimen(_s1616(), MATERIALS, 0.025)
+    with pytest.raises(ConfigError, match=r"'spacing' = 0.07 is not allowed .* 'stirrups' lies 0.03 m from a face"):
+        build_specimen(_s1616(), MATERIALS, 0.07)
+    with pytest.raises(ConfigError, match=r"'longitudinal_bars.0' lies 0.02 m .* use spacing <= 0.04"):
+        build_specimen(_s1616(**{"longitudinal_bars.0.axis_depth": 0.02, "stirrups.axis_cover": 0.011}), MATERIALS, 0.05)
 
 
 def test_stirrup_legs_are_chained_and_bars_mirrored_at_the_symmetry_plane():

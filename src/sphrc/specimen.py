@@ -54,7 +54,61 @@ def load_specimen(path_or_dict):
     if st.get("diameter", 0.0) > 2 * st["tip_radius"]:
         raise ConfigError(f"config key 'striker.diameter' = {st['diameter']} is not allowed: a spherical "
                           f"cap of radius {st['tip_radius']} is at most {2 * st['tip_radius']} wide")
+    _check_geometry(spec)
     return spec
+
+
+def bar_axes(spec, n):
+    """(y positions, z) of the bar axes of ``longitudinal_bars[n]`` across the full section
+    (y = 0 at mid-width, z = 0 at the bottom face)."""
+    layer, b = spec["longitudinal_bars"][n], spec["width"]
+    z = spec["depth"] - layer["axis_depth"] if layer["face"] == "top" else layer["axis_depth"]
+    if layer["count"] == 1:
+        return np.zeros(1), z
+    return np.linspace(-b / 2 + layer["side_axis"], b / 2 - layer["side_axis"], layer["count"]), z
+
+
+def _check_geometry(spec):
+    """Every bar and stirrup inside the section and no two bars overlapping, the supports on the
+    beam, a striker no wider than the beam: a ConfigError naming the key otherwise."""
+    L, b, d = spec["length"], spec["width"], spec["depth"]
+    axes = []  # (key, y, z, diameter) of every bar
+    for n, layer in enumerate(spec["longitudinal_bars"]):
+        key = f"longitudinal_bars.{n}"
+        dia = bar_section(layer, key)[1]
+        if not dia / 2 <= layer["axis_depth"] <= d - dia / 2:
+            raise ConfigError(f"config key '{key}.axis_depth' = {layer['axis_depth']} is not allowed: a "
+                              f"{dia * 1e3:g} mm bar lies inside the section for {dia / 2:g} to {d - dia / 2:g}")
+        if layer["count"] > 1 and layer["side_axis"] < dia / 2:
+            raise ConfigError(f"config key '{key}.side_axis' = {layer['side_axis']} is not allowed: a "
+                              f"{dia * 1e3:g} mm bar lies inside the section for side_axis >= {dia / 2:g}")
+        ys, z = bar_axes(spec, n)
+        axes += [(key, y, z, dia) for y in ys]
+    for i, (key, y, z, dia) in enumerate(axes):
+        for other, y2, z2, dia2 in axes[i + 1:]:
+            gap = np.hypot(y2 - y, z2 - z)
+            if gap < (dia + dia2) / 2:
+                where = f"bars of '{key}'" if other == key else f"a bar of '{key}' and one of '{other}'"
+                raise ConfigError(f"config section '{key}' is not allowed: {where} overlap (axes "
+                                  f"{gap * 1e3:.1f} mm apart, diameters {dia * 1e3:g} and {dia2 * 1e3:g} mm)")
+    if "stirrups" in spec:
+        st = spec["stirrups"]
+        dia = bar_section(st, "stirrups")[1]
+        if not dia / 2 <= st["axis_cover"] < min(b, d) / 2:
+            raise ConfigError(f"config key 'stirrups.axis_cover' = {st['axis_cover']} is not allowed: a "
+                              f"{dia * 1e3:g} mm stirrup lies inside the section for {dia / 2:g} <= axis_cover "
+                              f"< {min(b, d) / 2:g}")
+        if st["first"] > L / 2 - spec["end_cover"]:
+            raise ConfigError(f"config key 'stirrups.first' = {st['first']} is not allowed: the first stirrup "
+                              f"must lie within the bars, at most {L / 2 - spec['end_cover']:g} from mid-span")
+    sup = spec["supports"]
+    if spec["span"] / 2 + sup["radius"] > L / 2:
+        raise ConfigError(f"config key 'supports.radius' = {sup['radius']} is not allowed: a support at "
+                          f"span / 2 = {spec['span'] / 2:g} with that radius reaches beyond the beam's end "
+                          f"at {L / 2:g}")
+    if spec["striker"].get("diameter", 0.0) > b:
+        raise ConfigError(f"config key 'striker.diameter' = {spec['striker']['diameter']} is not allowed: "
+                          f"the striker would bear beyond the beam's width {b}")
 
 
 @dataclass
@@ -144,6 +198,7 @@ def build_specimen(spec, materials, spacing, model="quarter", h_ratio=1.2):
     """Particles of ``spec`` at ``spacing`` for the ``model`` extent; ``materials`` maps names to
     material dicts (resources/materials.yaml)."""
     spec = load_specimen(spec)
+    _check_spacing(spec, spacing)
     lo, hi = model_box(spec, model)
     names, mats = _specimen_materials(spec, materials, spacing)
 
@@ -174,8 +229,7 @@ def build_specimen(spec, materials, spacing, model="quarter", h_ratio=1.2):
     x_end = L / 2 - spec["end_cover"]
     x0 = 0.0 if model != "full" else -x_end
     for n, layer in enumerate(spec["longitudinal_bars"]):
-        z = d - layer["axis_depth"] if layer["face"] == "top" else layer["axis_depth"]
-        ys = [0.0] if layer["count"] == 1 else np.linspace(-b / 2 + layer["side_axis"], b / 2 - layer["side_axis"], layer["count"])
+        ys, z = bar_axes(spec, n)
         for k, y in enumerate(ys):
             if model == "quarter" and abs(y) < 1e-9:
                 raise ConfigError(f"longitudinal_bars.{n}: a bar on the mid-plane y = 0 cannot be cut "
@@ -213,6 +267,20 @@ def build_specimen(spec, materials, spacing, model="quarter", h_ratio=1.2):
     _displace_concrete(X, vol, kind, h_ratio * spacing)
     return SpecimenModel(spec, model, spacing, X, vol, np.concatenate(parts_m).astype(np.int32), kind,
                          np.concatenate(parts_b), mats, names, bars, symmetry_planes(model), h_ratio)
+
+
+def _check_spacing(spec, spacing):
+    """Refuse a spacing that puts a bar's axis outside the concrete particles: the outermost lie
+    spacing / 2 inside each face, and a bar is coupled to the concrete around it."""
+    covers = [(f"longitudinal_bars.{n}", min(layer["axis_depth"], layer["side_axis"] if layer["count"] > 1 else np.inf))
+              for n, layer in enumerate(spec["longitudinal_bars"])]
+    if "stirrups" in spec:
+        covers.append(("stirrups", spec["stirrups"]["axis_cover"]))
+    for key, cover in covers:
+        if cover < spacing / 2:
+            raise ConfigError(f"config key 'spacing' = {spacing} is not allowed for this specimen: the axis of "
+                              f"'{key}' lies {cover:g} m from a face, outside the concrete particles "
+                              f"(spacing / 2 inside it); use spacing <= {2 * cover:g}")
 
 
 def _specimen_materials(spec, materials, spacing):
