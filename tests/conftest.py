@@ -10,6 +10,17 @@ import pytest
 sys.path.insert(0, str(Path(__file__).parent))
 
 from references import STEEL, free_free_mode  # noqa: E402
+from snakemake_runs import copy_workflow, snakemake  # noqa: E402
+
+
+@pytest.fixture(scope="session")
+def ci_study(tmp_path_factory):
+    """The CI study run once through the CI profile (about five minutes on 2 cores, the numba
+    cache cold). Tests using it are in the xdist group "ci_study", so one worker runs them all."""
+    path = copy_workflow(tmp_path_factory.mktemp("ci-study"))
+    out = snakemake("--profile", "workflow/profiles/ci", cwd=path, timeout=1200)
+    assert out.returncode == 0, out.stdout[-5000:] + out.stderr[-5000:]
+    return path
 
 
 def beam_case(n, length_ratio=10, depth=0.02, end_periods=1.0, period=1e-3, speed=0.05,

@@ -15,41 +15,12 @@ import pytest
 import xarray as xr
 import yaml
 from numpy.testing import assert_allclose
-
-ROOT = Path(__file__).resolve().parents[1]
-CI_RESULTS = yaml.safe_load((ROOT / "config" / "ci.yaml").read_text())["results_dir"]
-SNAKEMAKE = shutil.which("snakemake", path=str(Path(sys.executable).parent)) or "snakemake"
-
-
-def snakemake(*args, cwd=ROOT, timeout=300):
-    return subprocess.run([SNAKEMAKE, *args], cwd=cwd, capture_output=True, text=True, timeout=timeout)
-
-
-def copy_workflow(path):
-    """A copy of the workflow, config and experiment data in a scratch directory (results go there)."""
-    for name in ("Snakefile", "config", "workflow", "resources", "examples"):
-        src = ROOT / name
-        (shutil.copytree if src.is_dir() else shutil.copy)(src, path / name)
-    return path
+from snakemake_runs import CI_RESULTS, ROOT, copy_workflow, job_counts, snakemake
 
 
 @pytest.fixture
 def workdir(tmp_path):
     return copy_workflow(tmp_path)
-
-
-def job_counts(text):
-    """{rule: count} from the job-stats table of a (dry) run."""
-    counts, table = {}, False
-    for line in text.splitlines():
-        parts = line.split()
-        if parts[:2] == ["job", "count"]:
-            table = True
-        elif table and len(parts) == 2 and parts[1].isdigit():
-            if parts[0] == "total":
-                break
-            counts[parts[0]] = int(parts[1])
-    return counts
 
 
 def test_dry_run_lists_expected_jobs(workdir):
@@ -84,18 +55,19 @@ def test_bad_config_value_stops_before_any_job(workdir, config, message):
     assert "generate_specimen" not in text and "simulate_impact" not in text
 
 
+def test_slurm_local_profile_is_the_slurm_profile_but_for_account_partition_and_status_checks():
+    profiles = ROOT / "workflow" / "profiles"
+    cluster = yaml.safe_load((profiles / "slurm" / "config.yaml").read_text())
+    local = yaml.safe_load((profiles / "slurm-local" / "config.yaml").read_text())
+    assert local.pop("slurm-init-seconds-before-status-checks") == 5
+    for profile in (cluster, local):
+        assert set(profile.pop("default-resources")) == {"slurm_account", "slurm_partition"}
+    assert local == cluster and cluster["executor"] == "slurm" and cluster["retries"] >= 1
+
+
 def test_lint_is_clean():
     out = snakemake("--lint")
     assert out.returncode == 0 and "good condition" in out.stdout + out.stderr
-
-
-@pytest.fixture(scope="module")
-def ci_study(tmp_path_factory):
-    """The CI study run once through the CI profile (about a minute on 2 cores)."""
-    path = copy_workflow(tmp_path_factory.mktemp("ci-study"))
-    out = snakemake("--profile", "workflow/profiles/ci", cwd=path, timeout=1200)
-    assert out.returncode == 0, out.stdout[-5000:] + out.stderr[-5000:]
-    return path
 
 
 @pytest.mark.slow
@@ -171,6 +143,20 @@ def test_adding_a_drop_height_reruns_only_the_new_jobs(ci_study):
         "prepare_impact": 2, "simulate_impact": 2, "postprocess_run": 2, "aggregate_study": 1,
         "plot_study": 4, "plot_damage": 2, "summarise_study": 1, "reduced_impact": 2, "aggregate_reduced": 1,
         "design_chart": 2, "compare_with_tests": 1, "all": 1}
+
+
+@pytest.mark.slow
+@pytest.mark.xdist_group("ci_study")
+def test_a_changed_end_time_reruns_the_cases_and_runs_but_not_the_specimens(ci_study):
+    # Snakemake's params trigger: the case is a param of prepare_impact (not derived from input)
+    ci = yaml.safe_load((ci_study / "config" / "ci.yaml").read_text())
+    ci["study"]["end_time"] *= 2
+    (ci_study / "longer.yaml").write_text(yaml.safe_dump(ci))
+    out = snakemake("-n", "--profile", "workflow/profiles/ci", "--configfile", "longer.yaml", cwd=ci_study)
+    assert out.returncode == 0, out.stdout
+    counts = job_counts(out.stdout + out.stderr)
+    assert counts["prepare_impact"] == 4 and counts["simulate_impact"] == 4 and "generate_specimen" not in counts
+    assert "Params have changed since last execution" in out.stdout + out.stderr
 
 
 @pytest.mark.slow
