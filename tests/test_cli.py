@@ -6,6 +6,7 @@ import yaml
 
 from references import STEEL
 from sphrc.cli import main
+from sphrc.impact import resolve_case_paths
 
 BAR = {
     "name": "bar-on-wall",
@@ -81,9 +82,9 @@ def test_specimen_command_and_paraview_series(tmp_path, capsys):
     assert ds.sizes["particle"] > 1000 and "units" in ds.mass.attrs
     assert (tmp_path / "s.png").stat().st_size > 10000
     # a short impact run with one snapshot written for ParaView
-    case = yaml.safe_load((root / "examples/impacts/S1616_H1.2_dx25.yaml").read_text())
-    case.update(specimen=str(root / case["specimen"]), materials=str(root / case["materials"]),
-                snapshots=[2e-4], time={"end": 4e-4, "output_interval": 1e-4})
+    example = root / "examples/impacts/S1616_H1.2_dx25.yaml"
+    case = resolve_case_paths(yaml.safe_load(example.read_text()), example)
+    case.update(snapshots=[2e-4], time={"end": 4e-4, "output_interval": 1e-4})
     assert main(["run", str(write_case(tmp_path, case)), "-o", str(tmp_path / "run.nc"), "-q",
                  "--vtk", str(tmp_path / "vtk")]) == 0
     pvd = (tmp_path / "vtk" / "run.pvd").read_text()

@@ -85,3 +85,19 @@ def test_measurement_defaults_of_the_library_and_the_workflow_schema_agree():
     workflow = load_yaml(Path(__file__).parents[1] / "workflow/schemas/config.schema.yaml")
     props = workflow["properties"]["study"]["properties"]["measurement"]["properties"]
     assert {k: v["default"] for k, v in props.items()} == MEASUREMENT
+
+
+def test_relative_paths_in_a_case_file_are_read_from_its_directory(tmp_path, monkeypatch):
+    from sphrc.impact import load_impact_case
+
+    root = Path(__file__).resolve().parents[1]
+    example = root / "examples" / "impacts" / "S1616_H1.2_dx25.yaml"
+    monkeypatch.chdir(tmp_path)  # not the repository: the paths still resolve
+    case = load_impact_case(example)
+    assert Path(case["specimen"]) == root / "resources" / "specimens" / "S1616.yaml"
+    assert Path(case["materials"]) == root / "resources" / "materials.yaml"
+    # the same file copied elsewhere, without its files: the error says where they were looked for
+    (tmp_path / "copied.yaml").write_text(example.read_text())
+    with pytest.raises(ConfigError, match=r"'specimen' = '.*resources/specimens/S1616.yaml' is not allowed: no "
+                                          r"such file \(a relative path in a case file is read from the case file"):
+        load_impact_case(tmp_path / "copied.yaml")

@@ -9,6 +9,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from sphrc.config import ConfigError, load_yaml
+from sphrc.impact import resolve_case_paths
 from sphrc.reduced import Spring, TwoDOF, hertz_crushing_contact, run_case, solve, specimen_model, sweep
 from sphrc.specimen import load_specimen
 
@@ -137,9 +138,8 @@ def test_specimen_model_from_the_section_analysis():
 def test_run_case_dataset(tmp_path):
     """An impact case runs through the 2DOF model: CF attributes on every variable, the
     measurements an SPH run has, the drop's momentum m v0 = impulse + weight's final momentum."""
-    case = load_yaml(ROOT / "examples/impacts/S1616_H1.2_dx25.yaml")
-    case = {**case, "specimen": str(ROOT / case["specimen"]), "materials": str(ROOT / case["materials"]),
-            "reduced": {"gravity": False}}
+    example = ROOT / "examples/impacts/S1616_H1.2_dx25.yaml"
+    case = {**resolve_case_paths(load_yaml(example), example), "reduced": {"gravity": False}}
     ds = run_case(case)
     for name, var in ds.variables.items():
         assert "units" in var.attrs and "long_name" in var.attrs, name

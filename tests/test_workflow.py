@@ -124,6 +124,17 @@ def test_ci_study_figures_and_summary(ci_study):
 
 @pytest.mark.slow
 @pytest.mark.xdist_group("ci_study")
+def test_case_files_name_their_inputs_relative_to_themselves(ci_study):
+    case_file = ci_study / CI_RESULTS / "cases" / "S1616" / "H1.2m_dx25mm.yaml"
+    case = yaml.safe_load(case_file.read_text())
+    for key, target in (("specimen", "resources/specimens/S1616.yaml"),
+                        ("particles", f"{CI_RESULTS}/specimens/S1616/dx25mm.nc")):
+        assert not Path(case[key]).is_absolute()
+        assert (case_file.parent / case[key]).resolve() == (ci_study / target).resolve(), key
+
+
+@pytest.mark.slow
+@pytest.mark.xdist_group("ci_study")
 def test_ci_study_second_invocation_does_nothing(ci_study):
     out = snakemake("-n", "--profile", "workflow/profiles/ci", cwd=ci_study)
     assert out.returncode == 0 and "Nothing to be done" in out.stdout + out.stderr

@@ -27,7 +27,7 @@ def _run(args):
 
     from .checkpoint import Checkpointer, CheckpointMismatch, RunInterrupted, remove_stale_parts
     from .config import load_yaml
-    from .impact import ImpactSimulation
+    from .impact import ImpactSimulation, resolve_case_paths
     from .output import provenance, write_netcdf
     from .simulation import InstabilityError, Simulation
 
@@ -35,6 +35,8 @@ def _run(args):
     if code:
         return code
     kind = args.kind if args.kind != "auto" else ("impact" if "specimen" in raw else "case")
+    if kind == "impact":
+        raw = resolve_case_paths(raw, args.case)
     how = "" if args.kind != "auto" else \
         f" (read as {'an impact case: it has' if kind == 'impact' else 'a case: it has no'} 'specimen'; --kind chooses)"
     sim, code = _guarded(f"case{how}", args.case, lambda: (ImpactSimulation if kind == "impact" else Simulation)(raw))
@@ -130,10 +132,11 @@ def _material(args):
 
 def _reduced(args):
     from .config import load_yaml
+    from .impact import resolve_case_paths
     from .output import provenance, write_netcdf
     from .reduced import run_case
 
-    case, code = _guarded("case", args.case, lambda: load_yaml(args.case))
+    case, code = _guarded("case", args.case, lambda: resolve_case_paths(load_yaml(args.case), args.case))
     ds, code = (None, code) if code else _guarded("case", args.case, lambda: run_case(case))
     if code:
         return code

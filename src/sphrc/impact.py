@@ -13,6 +13,7 @@ values times 4 (quarter) or 2 (half).
 """
 
 import copy
+import os
 from pathlib import Path
 
 import numpy as np
@@ -27,9 +28,28 @@ from .specimen import build_specimen, load_specimen, load_specimen_model
 FACTOR = {"quarter": 4, "half": 2, "full": 1}
 
 
+PATH_KEYS = ("specimen", "materials", "particles")  # the files an impact case names
+
+
+def resolve_case_paths(case, case_file):
+    """``case`` (a dict read from ``case_file``) with its relative file paths read from the case
+    file's directory: each becomes that directory joined with it (normalised)."""
+    base = os.path.dirname(str(case_file))
+    out = dict(case)
+    for key in PATH_KEYS:
+        if key in out and not os.path.isabs(str(out[key])):
+            out[key] = os.path.normpath(os.path.join(base, str(out[key])))
+    return out
+
+
 def load_impact_case(path_or_dict):
-    """Read and validate an impact case; the solver and time sections use the case schema."""
-    c = load_yaml(path_or_dict) if not isinstance(path_or_dict, dict) else copy.deepcopy(path_or_dict)
+    """Read and validate an impact case; the solver and time sections use the case schema.
+    Relative paths in a case file are read from the file's directory (a dict's from the working
+    directory)."""
+    if isinstance(path_or_dict, dict):
+        c = copy.deepcopy(path_or_dict)
+    else:
+        c = resolve_case_paths(load_yaml(path_or_dict), path_or_dict)
     schema = load_schema("impact")
     case_schema = load_schema("case")
     solver = case_schema["properties"]["solver"]
@@ -42,9 +62,10 @@ def load_impact_case(path_or_dict):
                           f"allowed: must not exceed time.end = {c['time']['end']}")
     if c["loading"] == "drop" and "drop_height" not in c:
         raise ConfigError("config key 'drop_height' is required with loading: drop")
-    for key in ("specimen", "materials", "particles"):
+    for key in PATH_KEYS:
         if key in c and not Path(c[key]).is_file():
-            raise ConfigError(f"config key '{key}' = {c[key]!r} is not allowed: no such file")
+            raise ConfigError(f"config key '{key}' = {c[key]!r} is not allowed: no such file (a relative "
+                              "path in a case file is read from the case file's directory)")
     return c
 
 
