@@ -48,6 +48,33 @@ def test_hertz_loading_phase():
     assert_allclose(res["peak_impact_force"], 4 / 3 * E_star * np.sqrt(R) * d_max ** 1.5, rtol=1e-2)
 
 
+def test_crushing_plateau_and_sneddon_unloading():
+    """Past the crushing indentation d_c = R (3 pi p / (4 E*))^2 the contact force is the
+    bearing pressure p on the cap's area, F = p pi R delta; energy: m v0^2 / 2 = 2/5 F_c d_c +
+    p pi R (delta_max^2 - d_c^2) / 2. Unloading is linear at Sneddon's 2 E* a, a = sqrt(R
+    delta_max): the weight rebounds with the elastic energy F_max^2 / (2 k_u), and leaves a
+    permanent dent delta_max - F_max / k_u. The plateau is exact in the table and its unloading
+    stiffness interpolated to 0.2 %, so 0.5 %. (This test found the plateau tabulated as one
+    segment, whose interpolated unloading stiffness was half of Sneddon's: rebound +35 %.)"""
+    m, v0, R, p = 10.0, 5.0, 0.2, 120e6
+    contact = hertz_crushing_contact(R, 0.04, 32.5e9, 0.2, 2e11, 0.3, crushing_pressure=p)
+    E_star = 1 / (0.96 / 32.5e9 + 0.91 / 2e11)
+    d_c = R * (3 * np.pi * p / (4 * E_star)) ** 2
+    res, hist = solve(TwoDOF(m, 1e7, contact, RIGID), v0, record_interval=1e-7, fraction=0.05)
+    d_max = np.sqrt(d_c ** 2 + 2 * (m * v0 ** 2 / 2 - 0.4 * p * np.pi * R * d_c ** 2) / (p * np.pi * R))
+    assert 10 * d_c < d_max < contact.displacement[-1]  # well into the plateau, short of the rim
+    indentation = hist[:, 1] - hist[:, 2]
+    assert_allclose(indentation.max(), d_max, rtol=5e-3)
+    F_max = p * np.pi * R * d_max
+    assert_allclose(res["peak_impact_force"], F_max, rtol=5e-3)
+    k_u = 2 * E_star * np.sqrt(R * d_max)
+    v_rebound = F_max / np.sqrt(m * k_u)
+    assert_allclose(-hist[-1, 3], v_rebound, rtol=5e-3)
+    assert_allclose(res["impact_impulse"], m * (v0 + v_rebound), rtol=5e-3)
+    separated = np.argmax(indentation) + np.argmax(hist[np.argmax(indentation):, 5] <= 0)
+    assert_allclose(indentation[separated], d_max - F_max / k_u, rtol=5e-3)  # the dent at separation
+
+
 def test_rigid_plastic_limit():
     """A massless, very stiff beam with resistance R absorbs the weight's energy in plastic
     work: u_max = m v0^2 / (2 R) + R / (2 k) (the last term the elastic part) and the residual

@@ -89,8 +89,11 @@ def hertz_crushing_contact(tip_radius, striker_radius, E_beam, nu_beam, E_strike
         raise ConfigError("the Hertz contact reaches the striker's radius before it crushes: "
                           "crushing_pressure_factor too high for this tip")
     hertz = np.geomspace(d_crush * 1e-3, d_crush, points)
-    d = np.concatenate([[0.0], hertz, [d_full]])
-    f = np.concatenate([[0.0], 4 / 3 * E_star * np.sqrt(R) * hertz ** 1.5, [p * np.pi * R * d_full]])
+    # the plateau F = p pi R d is linear, but its unloading stiffness grows as sqrt(d): tabulated
+    # on the same geometric grid, so that interpolating it errs by 0.2 % (one segment: 2-fold)
+    plateau = np.geomspace(d_crush, d_full, points)[1:]
+    d = np.concatenate([[0.0], hertz, plateau])
+    f = np.concatenate([[0.0], 4 / 3 * E_star * np.sqrt(R) * hertz ** 1.5, p * np.pi * R * plateau])
     k = 2 * E_star * np.sqrt(R * np.maximum(d, hertz[0]))
     return Spring(d, f, k)
 
