@@ -72,10 +72,6 @@ def run_reduced_benchmark(specimen="resources/specimens/S1616.yaml", materials="
     printer(f"wall time                {el:.2f} s ({side * side / el:.0f} drops/s)")
     if figure:
         from .study_plots import plot_design_chart
-        import pandas as pd
-        import xarray as xr
 
-        empty = xr.Dataset(coords={"spacing": [np.nan], "drop_height": []})
-        plot_design_chart(ds, empty, pd.DataFrame(columns=["specimen", "drop_height", "quantity", "si_value"]),
-                          figure, str(figure).rsplit(".", 1)[0] + ".pdf")
+        plot_design_chart(ds, None, None, figure, str(figure).rsplit(".", 1)[0] + ".pdf")
     return {"drops": side * side, "seconds": el}

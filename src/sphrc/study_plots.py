@@ -262,10 +262,11 @@ def plot_convergence(ds, png, pdf):
 def plot_design_chart(sweep, study, measurements, png, pdf):
     """2DOF contours of peak mid-span deflection and support rotation over drop mass x impact
     speed (``reduced.design_sweep``), with the study's SPH runs (finest spacing, their peak in
-    mm) and the measured tests of the specimen marked."""
+    mm) and the measured tests of the specimen marked; without a study (None) the contours only."""
     sp = str(sweep.attrs["specimen"])
-    fine = _finest(study)
-    tests = measurements[(measurements.specimen == sp) & measurements.si_value.notna()]
+    fine = _finest(study) if study is not None else None
+    tests = measurements[(measurements.specimen == sp) & measurements.si_value.notna()] if measurements is not None \
+        else pd.DataFrame(columns=["drop_height"])
     marks = []
     for h in sorted(set(tests.drop_height.astype(float))):
         m, v = measured(tests, sp, h, "drop_mass")[0], measured(tests, sp, h, "impact_speed")[0]
@@ -279,7 +280,7 @@ def plot_design_chart(sweep, study, measurements, png, pdf):
             cs = a.contour(M, V, sweep[var].values.T * scale, levels=10, colors="C0", linewidths=0.8)
             a.clabel(cs, fontsize=6, fmt="%g")
             mass = float(sweep.attrs["striker_mass_kg"])
-            for h in fine.drop_height.values:
+            for h in fine.drop_height.values if fine is not None else []:
                 run = fine.sel(drop_height=h)
                 a.plot(mass, float(run.impact_speed), "s", color="C3", ms=4)
                 a.annotate(f"SPH {float(run.peak_midspan_displacement) * 1e3:.1f} mm", (mass, float(run.impact_speed)),
@@ -290,9 +291,12 @@ def plot_design_chart(sweep, study, measurements, png, pdf):
                            fontsize=6, xytext=(4, -8), textcoords="offset points")
             a.set(xlabel="drop mass (kg)", ylabel="impact speed (m/s)",
                   title=f"{sp}: 2DOF {'peak deflection' if unit == 'mm' else 'support rotation'} ({unit})")
-        ax[0].plot([], [], "s", color="C3", ms=4, label=f"SPH runs (dx = {float(fine.spacing) * 1e3:g} mm)")
-        ax[0].plot([], [], **EXPERIMENT, label="tests")
-        ax[0].legend(fontsize=7, loc="upper right")
+        if fine is not None and fine.sizes["drop_height"]:
+            ax[0].plot([], [], "s", color="C3", ms=4, label=f"SPH runs (dx = {float(fine.spacing) * 1e3:g} mm)")
+        if marks:
+            ax[0].plot([], [], **EXPERIMENT, label="tests")
+        if ax[0].get_legend_handles_labels()[0]:
+            ax[0].legend(fontsize=7, loc="upper right")
         _save(fig, png, pdf)
 
 
