@@ -91,14 +91,15 @@ def planned_jobs(workdir, configfiles):
             workflow = api.workflow(resource_settings=ResourceSettings(cores=2),
                                     config_settings=ConfigSettings(configfiles=[Path(f) for f in configfiles]),
                                     snakefile=Path("Snakefile"), workdir=Path("."))
+            workflow.dag()  # sets the DAG settings on the workflow
             wf = workflow._workflow
             wf._prepare_dag(forceall=True, ignore_incomplete=True, lock_warn_only=True)
             wf._build_dag()
             jobs = {}
             for job in wf.dag.jobs:
-                if job.is_local:
+                if job.rule.norun or job.rule.name in wf._localrules:  # the plugin runs these itself
                     continue
-                wildcards = "_".join(str(v) for v in job.wildcards.values())
+                wildcards = "_".join(str(v) for v in job.wildcards_dict.values())
                 comment = f"rule_{job.rule.name}" + (f"_wildcards_{wildcards}" if wildcards else "")
                 jobs[comment] = (job.threads, job.resources["mem_mb"], job.resources["runtime"])
             return jobs
