@@ -17,6 +17,7 @@ import yaml
 
 from sphrc.checkpoint import Checkpointer, CheckpointMismatch, config_differences
 from sphrc.config import load_yaml
+from sphrc.impact import resolve_case_paths
 from sphrc.simulation import Simulation
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -25,9 +26,9 @@ THREADS = "2"
 
 def impact_case(tmp, **time):
     """S1616 from 1.2 m at 25 mm for 3 ms (about 2,000 steps), one snapshot."""
-    case = load_yaml(ROOT / "examples" / "impacts" / "S1616_H1.2_dx25.yaml")
-    case.update(specimen=str(ROOT / case["specimen"]), materials=str(ROOT / case["materials"]),
-                snapshots=[0.001], time={"end": 0.003, "output_interval": 1e-4, **time})
+    example = ROOT / "examples" / "impacts" / "S1616_H1.2_dx25.yaml"
+    case = resolve_case_paths(load_yaml(example), example)  # absolute paths: the case moves to tmp
+    case.update(snapshots=[0.001], time={"end": 0.003, "output_interval": 1e-4, **time})
     path = tmp / "case.yaml"
     path.write_text(yaml.safe_dump(case))
     return path

@@ -7,7 +7,7 @@ import pytest
 import yaml
 
 from sphrc.config import load_yaml
-from sphrc.impact import ImpactSimulation
+from sphrc.impact import ImpactSimulation, resolve_case_paths
 
 pytestmark = pytest.mark.slow  # drop-weight runs of S1616 (minutes)
 
@@ -16,9 +16,7 @@ CASE = ROOT / "examples" / "impacts" / "S1616_H1.2_dx25.yaml"
 
 
 def impact_case(**over):
-    case = load_yaml(CASE)
-    case["specimen"] = str(ROOT / case["specimen"])
-    case["materials"] = str(ROOT / case["materials"])
+    case = resolve_case_paths(load_yaml(CASE), CASE)  # absolute paths (CASE is absolute)
     case.update(over)
     return case
 

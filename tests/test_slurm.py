@@ -24,7 +24,7 @@ from pathlib import Path
 import pytest
 import xarray as xr
 import yaml
-from snakemake_runs import CI_RESULTS, ROOT, copy_workflow, job_counts, snakemake
+from snakemake_runs import CI_RESULTS, ROOT, SNAKEMAKE, copy_workflow, job_counts, snakemake
 
 pytestmark = [pytest.mark.slow, pytest.mark.xdist_group("ci_study")]
 
@@ -56,13 +56,58 @@ def slurm(tmp_path_factory):
     assert stopped.returncode == 0, stopped.stderr
 
 
+def snakemake_in_background(*args, cwd, env):
+    """A Snakemake run started now: finish() waits and gives its CompletedProcess."""
+    proc = subprocess.Popen([SNAKEMAKE, *args], cwd=cwd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            text=True)
+
+    def finish(timeout):
+        out, _ = proc.communicate(timeout=timeout)
+        return subprocess.CompletedProcess(proc.args, proc.returncode, out, "")
+    return finish
+
+
 @pytest.fixture(scope="session")
-def slurm_study(slurm, tmp_path_factory):
-    """The CI study run through the slurm-local profile: (its directory, Snakemake's output)."""
+def cluster_runs(slurm, tmp_path_factory, ci_study):
+    """Two workflows on the cluster at once, as users share one: the CI study (its directory
+    and Snakemake's output) and the time-limit scenario (see its test). ``ci_study`` first: the
+    local run fills the numba cache that the cluster's jobs then load."""
     path = copy_workflow(tmp_path_factory.mktemp("slurm-study"))
-    out = snakemake(*PROFILE, "--configfile", "config/ci.yaml", cwd=path, timeout=1800, env=slurm)
-    assert out.returncode == 0, out.stdout[-5000:] + out.stderr[-3000:]
-    return path, out.stdout + out.stderr
+    study = snakemake_in_background(*PROFILE, "--configfile", "config/ci.yaml", cwd=path, env=slurm)
+    timelimit = time_limit_scenario(copy_workflow(tmp_path_factory.mktemp("timelimit")), slurm)
+    out = study(timeout=1800)
+    assert out.returncode == 0, out.stdout[-8000:]
+    return {"study": (path, out.stdout), "timelimit": timelimit}
+
+
+@pytest.fixture(scope="session")
+def slurm_study(cluster_runs):
+    return cluster_runs["study"]
+
+
+def time_limit_scenario(path, env):
+    """One CI run, 40 ms simulated on 1 thread (about 2 min alone), with a 1 min time limit on its
+    first submission: SLURM sends SIGTERM 60-90 s after the start (it checks limits every 30 s),
+    the run checkpoints and exits; the retry (10 min) resumes from the checkpoint and ends. Beside
+    it, the uninterrupted run of the same case (1 thread). Returns what the test checks."""
+    (path / "timelimit.yaml").write_text(yaml.safe_dump({
+        "study": {"specimens": ["S1616"], "drop_heights": [1.2], "end_time": 0.04},
+        "results_dir": "results/timelimit", "threads": 1}))
+    results = path / "results" / "timelimit"
+    case = results / "cases" / "S1616" / "H1.2m_dx25mm.yaml"
+    run = results / "runs" / "S1616" / "H1.2m_dx25mm.nc"
+    configs = ("--configfile", "config/ci.yaml", "timelimit.yaml")
+    out = snakemake(str(case.relative_to(path)), *PROFILE, *configs, cwd=path, timeout=900, env=env)
+    assert out.returncode == 0, out.stdout[-3000:]
+    reference = subprocess.Popen([sys.executable, "-m", "sphrc.cli", "--threads", "1", "run", str(case),
+                                  "-o", str(path / "reference.nc"), "--quiet"], cwd=path, stderr=subprocess.PIPE,
+                                 text=True)
+    out = snakemake(str(run.relative_to(path)), *PROFILE, *configs,
+                    "--set-resources", "simulate_impact:runtime=1 if attempt == 1 else 10",
+                    cwd=path, timeout=1500, env=env)
+    assert reference.wait(timeout=900) == 0, reference.stderr.read()
+    return {"out": out, "run": run, "reference": path / "reference.nc",
+            "log": results / "logs" / "simulate_impact" / "S1616_H1.2m_dx25mm.log"}
 
 
 def sacct(env, jobs, fields="JobID,Comment,ReqCPUS,ReqMem,Timelimit,State"):
@@ -113,7 +158,7 @@ def test_a_second_start_is_refused_and_names_the_running_cluster(slurm):
     assert "refused: a cluster is already running" in again.stderr and "slurmctld" in again.stderr
 
 
-def test_ci_study_through_slurm_equals_the_local_run(slurm_study, ci_study):
+def test_ci_study_through_slurm_equals_the_local_run(ci_study, slurm_study):
     path, _ = slurm_study
     with xr.open_dataset(ci_study / CI_RESULTS / "study" / "histories.nc") as local, \
             xr.open_dataset(path / CI_RESULTS / "study" / "histories.nc") as cluster_run:
@@ -143,28 +188,9 @@ def test_sacct_shows_one_job_per_rule_instance_with_its_resources(slurm_study, s
     assert any(row["Comment"].startswith("rule_simulate_impact_") and row["ReqCPUS"] == "2" for row in accounted.values())
 
 
-def test_a_job_killed_at_its_time_limit_resumes_from_its_checkpoint(slurm, tmp_path):
-    # one CI run, 30 ms simulated on 1 thread (about 2 min), with a 1 min time limit on its first
-    # submission: SLURM sends SIGTERM 60-90 s after the start (it checks limits every 30 s), the
-    # run checkpoints and exits; the retry (10 min) resumes from the checkpoint and ends
-    path = copy_workflow(tmp_path)
-    (path / "timelimit.yaml").write_text(yaml.safe_dump({
-        "study": {"specimens": ["S1616"], "drop_heights": [1.2], "end_time": 0.03},
-        "results_dir": "results/timelimit", "threads": 1}))
-    results = path / "results" / "timelimit"
-    case = results / "cases" / "S1616" / "H1.2m_dx25mm.yaml"
-    run = results / "runs" / "S1616" / "H1.2m_dx25mm.nc"
-    configs = ("--configfile", "config/ci.yaml", "timelimit.yaml")
-    out = snakemake(str(case.relative_to(path)), *PROFILE, *configs, cwd=path, timeout=600, env=slurm)
-    assert out.returncode == 0, out.stdout[-3000:]
-    # the uninterrupted run of the same case, beside the cluster's (1 thread each)
-    reference = subprocess.Popen([sys.executable, "-m", "sphrc.cli", "--threads", "1", "run", str(case),
-                                  "-o", str(tmp_path / "reference.nc"), "--quiet"], cwd=path, stderr=subprocess.PIPE,
-                                 text=True)
-    out = snakemake(str(run.relative_to(path)), *PROFILE, *configs,
-                    "--set-resources", "simulate_impact:runtime=1 if attempt == 1 else 10",
-                    cwd=path, timeout=1200, env=slurm)
-    assert reference.wait(timeout=600) == 0, reference.stderr.read()
+def test_a_job_killed_at_its_time_limit_resumes_from_its_checkpoint(cluster_runs, slurm):
+    scenario = cluster_runs["timelimit"]
+    out, run = scenario["out"], scenario["run"]
     assert out.returncode == 0, out.stdout[-5000:]
     jobs = submitted(out.stdout + out.stderr)
     accounted = sacct(slurm, [job for job, _ in jobs])
@@ -173,9 +199,9 @@ def test_a_job_killed_at_its_time_limit_resumes_from_its_checkpoint(slurm, tmp_p
     # the first job: killed by SLURM at its time limit, after the run wrote its checkpoint
     first_log = Path(jobs[0][1]).read_text()
     assert "DUE TO TIME LIMIT" in first_log, first_log[-2000:]
-    log = (results / "logs" / "simulate_impact" / "S1616_H1.2m_dx25mm.log").read_text()
+    log = scenario["log"].read_text()
     assert "resuming from results/timelimit/runs/S1616/H1.2m_dx25mm.nc.checkpoint/checkpoint-" in log, log[-2000:]
-    with xr.open_dataset(run) as resumed, xr.open_dataset(tmp_path / "reference.nc") as uninterrupted:
+    with xr.open_dataset(run) as resumed, xr.open_dataset(scenario["reference"]) as uninterrupted:
         assert resumed.attrs["restarted_from_step"] > 0
         assert set(resumed.data_vars) == set(uninterrupted.data_vars)
         for name in uninterrupted.data_vars:

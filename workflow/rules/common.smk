@@ -69,9 +69,10 @@ def run_files(pattern):
 
 
 def run_runtime(wildcards):
-    """Minutes a simulation job asks for: particle-steps / throughput, plus set-up."""
+    """Minutes a simulation job asks for: particle-steps / throughput, plus 10 min of set-up (numba
+    compiles the kernels in a job that finds no cache: up to 5 min seen on a loaded 2-core node)."""
     n, steps = COST[(wildcards.specimen, wildcards.height, wildcards.dx)]
-    return int(5 + n * steps / config["throughput"] / 60)
+    return int(10 + n * steps / config["throughput"] / 60)
 
 
 def run_mem_mb(wildcards):
