@@ -33,3 +33,9 @@ _numba_config.CACHE_DIR = str(_Path(_base) / f"numba-{_source_hash()}")
 # reproducible runs: parallel reductions with a static schedule (OpenMP or workqueue) give the
 # same bits for the same thread count; TBB's work stealing would not
 _numba.config.THREADING_LAYER_PRIORITY = ["omp", "workqueue", "tbb"]
+
+# OpenMP threads that spin at the ~20 barriers of a step starve when the cores are shared (a CI
+# runner with parallel test workers, a shared node): a 2-thread run on a loaded 2-core machine took
+# 160-220 s spinning against 12-17 s sleeping (docs/performance.md). Set OMP_WAIT_POLICY=ACTIVE to
+# spin on dedicated cores. Read by libgomp when numba first loads its OpenMP layer, after this.
+_os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
