@@ -27,6 +27,7 @@ PARTITION=local
 MUNGE_SOCKET=/run/munge/munge.socket.2
 CONF_LINK=/etc/slurm/slurm.conf
 PACKAGES="slurm-wlm slurmdbd munge mariadb-server"
+COMMANDS="slurmctld slurmd slurmdbd munged mariadbd sacctmgr"  # what the packages must provide
 
 die() { echo "local-cluster: $*" >&2; exit 1; }
 
@@ -55,7 +56,7 @@ running() {  # the recorded daemons (of $PIDS) that are still alive
 
 install() {
     local missing=()
-    for cmd in slurmctld slurmd slurmdbd munged mariadbd sacctmgr; do
+    for cmd in $COMMANDS; do
         command -v "$cmd" >/dev/null || PATH=$PATH:/usr/sbin command -v "$cmd" >/dev/null || missing+=("$cmd")
     done
     [[ ${#missing[@]} -eq 0 ]] && { echo "local-cluster: packages present"; return 0; }
@@ -137,7 +138,7 @@ start() {
     local up
     up=$(running)
     [[ -z $up ]] || die "refused: a cluster is already running from $DIR ($(tr '\n' ' ' <<< "$up")); run '$0 stop' first"
-    for cmd in slurmctld slurmd slurmdbd munged mariadbd sacctmgr; do
+    for cmd in $COMMANDS; do
         command -v "$cmd" >/dev/null || die "$cmd not found: run '$0 install' first"
     done
     if [[ -e $CONF_LINK || -L $CONF_LINK ]] && [[ $(readlink "$CONF_LINK") != "$DIR/etc/slurm.conf" ]]; then
