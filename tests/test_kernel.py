@@ -8,7 +8,7 @@ from scipy.integrate import quad
 from sphrc.kernel import kernel, kernel_derivative
 from sphrc.neighbours import build_neighbours, mirror_codes
 from sphrc.particles import box_lattice
-from sphrc.simulation import gradient_weights
+from sphrc.assembly import gradient_weights
 from sphrc.particles import Particles
 
 

@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .assembly import assemble
 from .config import ConfigError, load_schema, load_yaml, validate
 from .contact import RigidCylinder, RigidSphere
 from .particles import Particles
@@ -84,7 +85,7 @@ class ImpactSimulation(Simulation):
     """A drop-weight run built from an impact case (schemas/impact.schema.yaml)."""
 
     def __init__(self, case):
-        self.case = c = load_impact_case(case)
+        c = load_impact_case(case)
         self.spec = spec = load_specimen(c["specimen"])
         materials = load_yaml(c["materials"])["materials"]
         dx = c["spacing"]
@@ -118,7 +119,8 @@ class ImpactSimulation(Simulation):
                   "midspan_mid_height": [0.0, 0.0, d / 2], "support_mid_height": [span / 2, 0.0, d / 2]}
         bond = validate(dict(load_yaml(c["materials"]).get("bond", {})),
                         load_schema("case")["properties"]["bond"])
-        self._setup(particles, model.materials, model.planes, rigid, probes, model.reinforcement_lines(), bond)
+        super().__init__(c, assemble(particles, model.materials, model.planes, rigid, probes, c["solver"],
+                                     c["gravity"], model.reinforcement_lines(), bond))
         inelastic = [m["model"] for m in model.materials] == ["concrete"] + ["steel"] * (len(model.materials) - 1)
         self.estimate = (rigid_plastic_estimate(spec, materials, c.get("drop_height", 0.0), float(np.linalg.norm(c["gravity"])))
                          if inelastic else None)

@@ -1,0 +1,150 @@
+"""Model assembly: everything of a run that is fixed before its first step.
+
+An ``Assembly`` holds the bodies (particles, material table, reinforcement members, rigid
+bodies), their relations (neighbour list, corrected gradient weights, per-pair geometry) and
+the observers (probe points); the integrator (``simulation.Simulation``) advances it in time
+and the recorder (``recorder.Recorder``) measures it. ``assemble`` builds one from particles
+made by any generator: ``box_model`` fills a case's box, ``impact.ImpactSimulation`` a
+specimen's beam.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import tlsph
+from .bond import BP_K0
+from .config import check_material
+from .contact import RigidPlane, RigidSphere
+from .materials import MaterialTable
+from .neighbours import NeighbourList, build_neighbours, reverse_pairs
+from .particles import Particles, box_lattice, line_points
+from .reinforcement import Members, build_members
+from .state import P_E, P_RHO
+
+
+@dataclass
+class Assembly:
+    """A model ready to integrate (SI units)."""
+
+    particles: Particles
+    materials: MaterialTable
+    h: float  # smoothing length, m
+    planes: np.ndarray  # symmetry-plane coordinate on x, y, z (NaN: none)
+    active: np.ndarray  # (N,) bool: the particle belongs to the SPH continuum (not a bar node)
+    nl: NeighbourList  # pairs of the continuum
+    members: Members | None  # bonded truss members of the reinforcement
+    G: np.ndarray  # (pairs, 3) corrected gradient weights G_ij
+    Gsum: np.ndarray  # (N, 3) their sums per particle
+    Grev: np.ndarray  # (pairs, 3) the reverse weights G_ji
+    pair_reverse: np.ndarray  # (pairs,) index of each pair's reverse pair
+    pair_dX: np.ndarray  # (pairs, 3) reference separation X_j - X_i
+    pair_hg_weight: np.ndarray  # (pairs,) W / |dX|^2 of the hourglass control
+    E_contact: np.ndarray  # (N,) Young's modulus in the contact law (0: bar nodes)
+    dt_contact: float  # time-step limit of the penalty and bond springs, s
+    rigid: list  # rigid bodies (contact.RigidPlane, RigidCylinder, RigidSphere)
+    probes: dict  # name: reference point of a recorded displacement and velocity
+    solver: dict  # the case's validated solver section
+    gravity: np.ndarray  # (3,) m/s^2
+
+    @property
+    def plane_offsets(self):
+        """Symmetry-plane coordinates with NaN as 0, the form the kernels take."""
+        return np.nan_to_num(self.planes)
+
+
+def gradient_weights(particles, nl, h, planes, correction):
+    """Per-pair gradient weights G_ij, their sums per particle, the reverse weights G_ji and
+    the index of each pair's reverse pair (particles without pairs, the reinforcement nodes,
+    get none)."""
+    p = particles
+    G = np.empty((nl.pairs, 3))
+    Gsum = np.empty((p.n, 3))
+    status = tlsph._gradient_weights(p.X, p.vol, nl.offsets, nl.j, nl.mirror, nl.w0, nl.grad0,
+                                     planes, h, correction == "quadratic", G, Gsum)
+    empty = nl.counts() == 0
+    Gsum[empty] = 0.0
+    status[empty] = 0
+    if (status == 1).any():
+        raise ValueError(f"{int((status == 1).sum())} particles have too few neighbours for a "
+                         "gradient (singular correction): refine geometry.spacing")
+    reverse = reverse_pairs(nl)
+    return G, Gsum, G[reverse], reverse
+
+
+def assemble(particles, materials, planes, rigid, probes, solver, gravity, lines=(), bond=None):
+    """Neighbours, gradient weights, material table, reinforcement and contact limits of
+    ``particles``.
+
+    ``lines``: reinforcement lines (reinforcement.build_members) whose nodes are particles
+    outside the SPH continuum, bonded to ``materials[0]`` by the ``bond`` law."""
+    p = particles
+    table = MaterialTable.build(materials, p.material, solver["crack_band_factor"] * p.spacing)
+    h = solver["smoothing_length_ratio"] * p.spacing
+    planes = np.asarray(planes, float)
+    offsets = np.nan_to_num(planes)
+    full = build_neighbours(p.X, h, planes)
+    active = np.ones(p.n, dtype=np.bool_)
+    for ln in lines:
+        active[np.asarray(ln["nodes"])] = False
+    nl = full.restricted(active) if lines else full
+    members = None
+    if lines:
+        def stencil(i):
+            sl = slice(full.offsets[i], full.offsets[i + 1])
+            keep = active[full.j[sl]]
+            return full.j[sl][keep], full.mirror[sl][keep].astype(np.int64), full.w0[sl][keep]
+        members = build_members(p.X, lines, h, planes, stencil, bond, materials[0])
+    G, Gsum, Grev, reverse = gradient_weights(p, nl, h, offsets, solver["gradient_correction"])
+    pair_dX, pair_hg_weight = np.empty((nl.pairs, 3)), np.empty(nl.pairs)
+    tlsph._pair_geometry(p.X, nl.offsets, nl.j, nl.mirror, nl.w0, offsets, pair_dX, pair_hg_weight)
+    # a penalty contact is a spring of frequency w = sqrt(kappa E / rho) / dx per particle;
+    # dt <= 1 / w keeps a factor 2 below its explicit stability limit 2 / w
+    E, rho = table.params[:, P_E], table.params[:, P_RHO]
+    dt_contact = p.spacing / np.sqrt(solver["contact_stiffness"] * E / rho).max() if rigid else np.inf
+    if members is not None:  # bond springs: dt <= 1 / w as for contact
+        k = members.transverse_stiffness + members.bond_params[:, BP_K0] * members.perimeter_length
+        dt_contact = min(dt_contact, float(np.sqrt(p.mass[members.node] / k).min()))
+    return Assembly(p, table, h, planes, active, nl, members, G, Gsum, Grev, reverse, pair_dX, pair_hg_weight,
+                    np.where(active, table.E, 0.0),  # bar nodes lie inside the concrete
+                    float(dt_contact), list(rigid), dict(probes), solver, np.array(gravity, dtype=float))
+
+
+def box_model(case):
+    """The model of a validated box case (schemas/case.schema.yaml): a cubic lattice filling
+    the box, embedded bars as nodes after it, walls, spheres, the initial velocity and the
+    boxes of prescribed velocity."""
+    c = case
+    geo = c["geometry"]
+    dx = float(geo["spacing"])
+    X = box_lattice(geo["lower"], geo["upper"], dx)
+    n = X.shape[0]
+    mat = c["material"]
+    materials, vol, rho, index = [mat], np.full(n, dx ** 3), np.full(n, float(mat["density"])), np.zeros(n)
+    lines = []
+    for k, bar in enumerate(c["reinforcement"]):
+        start, end = np.array(bar["start"], float), np.array(bar["end"], float)
+        pts, ds = line_points(start, end, dx)
+        area = bar.get("area", np.pi * bar["diameter"] ** 2 / 4)
+        materials.append(check_material(dict(bar["material"]), where=f"reinforcement.{k}.material"))
+        lines.append({"nodes": np.arange(len(X), len(X) + len(pts)), "area": area, "diameter": bar["diameter"],
+                      "material": k + 1, "segment_length": ds,
+                      "direction": (end - start) / np.linalg.norm(end - start)})
+        X = np.concatenate([X, pts])
+        vol = np.concatenate([vol, np.full(len(pts), area * ds)])
+        rho = np.concatenate([rho, np.full(len(pts), materials[-1]["density"])])
+        index = np.concatenate([index, np.full(len(pts), k + 1)])
+    particles = Particles(X, vol, rho, index.astype(np.int32), dx)
+    planes = np.array([np.nan if c["symmetry"][a] is None else c["symmetry"][a] for a in "xyz"])
+    rigid = [RigidPlane(w["name"], w["point"], w["normal"]) for w in c["walls"]]
+    rigid += [RigidSphere(b["name"], b["center"], b["radius"], b["mass"], b["velocity"]) for b in c["spheres"]]
+    model = assemble(particles, materials, planes, rigid, c["probes"], c["solver"], c["gravity"], lines, c["bond"])
+    particles.v[:] = c["initial_velocity"]
+    for box in c["fixed"]:
+        inside = np.all((X >= np.array(box["lower"]) - 1e-12) & (X <= np.array(box["upper"]) + 1e-12), axis=1)
+        for k, vk in enumerate(box["velocity"]):
+            if vk is not None:
+                particles.bc_mask[inside, k] = True
+                particles.bc_velocity[inside, k] = vk
+                particles.v[inside, k] = vk
+    return model
