@@ -51,8 +51,13 @@ def test_quarter_half_full_masses_scale():
     masses = {model: build_specimen(spec, MATERIALS, 0.025, model).mass.sum() for model in ("quarter", "half", "full")}
     assert abs(masses["half"] / masses["quarter"] - 2) < 1e-3
     assert abs(masses["full"] / masses["quarter"] - 4) < 1e-3
-    # the whole beam: 1.7 x 0.25 x 0.15 m of concrete at 2400 kg/m^3 plus the steel, ~155 kg
-    assert 150 < masses["full"] < 165
+    # the whole beam by hand: 1.7 x 0.25 x 0.15 m of concrete at 2400 kg/m^3 (153.0 kg), plus
+    # the steel's excess density 7850 - 2400 in 4 D16 bars of 1.65 m (198.6 mm^2) and 22 D10 hoops
+    # (71.33 mm^2, stirrups every 75 mm from 37.5 mm, axis perimeter 2 (0.096 + 0.196) m): 165.1 kg.
+    # Tolerance 0.5 %: the generator takes the bar volume out of the concrete exactly (mass to
+    # round-off), the hand count rounds the bar areas to 4 digits.
+    hand = 1.7 * 0.25 * 0.15 * 2400 + (7850 - 2400) * (4 * 198.6e-6 * 1.65 + 22 * 71.33e-6 * 2 * (0.096 + 0.196))
+    assert masses["full"] == pytest.approx(hand, rel=5e-3)
 
 
 def test_missing_material_and_bad_geometry_are_rejected():
@@ -119,6 +124,12 @@ def _s1616(**edits):
     ({"stirrups.axis_cover": 0.003}, r"'stirrups.axis_cover' = 0.003 is not allowed: a 9.53 mm stirrup"),
     ({"stirrups.axis_cover": 0.08}, r"'stirrups.axis_cover' = 0.08 is not allowed"),
     ({"stirrups.first": 0.9}, r"'stirrups.first' = 0.9 is not allowed"),
+    # the hoop through a bar: D16 at 40 mm needs the D10 stirrup's axis at most 40 - (15.9 +
+    # 9.53) / 2 = 27.3 mm inside the faces (bottom layer and side)
+    ({"stirrups.axis_cover": 0.03}, r"'stirrups.axis_cover' = 0.03 is not allowed with 'longitudinal_bars.0': "
+                                    r"a bar at .* lies 10.0 mm from a stirrup leg, less than the 12.7 mm"),
+    ({"longitudinal_bars.1.side_axis": 0.035}, r"'stirrups.axis_cover' = 0.027 is not allowed with "
+                                               r"'longitudinal_bars.1': .* lies 8.0 mm"),
     # a support of 0.2 m radius at 0.7 m reaches past the end at 0.85 m
     ({"supports.radius": 0.2}, r"'supports.radius' = 0.2 is not allowed: .* beyond the beam's end at 0.85"),
     ({"striker.diameter": 0.16}, r"'striker.diameter' = 0.16 is not allowed: the striker would bear beyond"),
@@ -129,12 +140,12 @@ def test_every_geometric_impossibility_is_refused_with_its_key(edits, message):
 
 
 def test_a_spacing_too_coarse_to_place_a_bar_is_refused():
-    # the stirrup axis 30 mm inside the faces: spacings up to 60 mm place it among the particles
+    # the stirrup axis 27 mm inside the faces: spacings up to 54 mm place it among the particles
     build_specimen(_s1616(), MATERIALS, 0.025)
-    with pytest.raises(ConfigError, match=r"'spacing' = 0.07 is not allowed .* 'stirrups' lies 0.03 m from a face"):
+    with pytest.raises(ConfigError, match=r"'spacing' = 0.07 is not allowed .* 'stirrups' lies 0.027 m from a face"):
         build_specimen(_s1616(), MATERIALS, 0.07)
     with pytest.raises(ConfigError, match=r"'longitudinal_bars.0' lies 0.02 m .* use spacing <= 0.04"):
-        build_specimen(_s1616(**{"longitudinal_bars.0.axis_depth": 0.02, "stirrups.axis_cover": 0.011}), MATERIALS, 0.05)
+        build_specimen(_s1616(**{"longitudinal_bars.0.axis_depth": 0.02, "stirrups.axis_cover": 0.005}), MATERIALS, 0.05)
 
 
 def test_stirrup_legs_are_chained_and_bars_mirrored_at_the_symmetry_plane():

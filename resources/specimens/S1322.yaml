@@ -9,14 +9,14 @@ end_cover: 0.025
 longitudinal_bars:
   - {face: top, count: 2, size: D13, axis_depth: 0.04, side_axis: 0.04}
   - {face: bottom, count: 2, size: D22, axis_depth: 0.04, side_axis: 0.04}
-stirrups: {size: D10, spacing: 0.075, axis_cover: 0.03}
+stirrups: {size: D10, spacing: 0.075, axis_cover: 0.024}
 supports: {radius: 0.025, uplift_restraint: true, friction: 0.0}
 striker: {mass: 400.0, tip_radius: 0.09}
 provenance:
   length, span, depth, width: "paper section 4 (1700 mm long, 1400 mm span, 250 mm deep, 150 mm wide)"
   longitudinal_bars sizes and counts: "paper Table 1 (2-D13 top, 2-D22 bottom)"
   longitudinal_bars axis_depth, side_axis: "UNVERIFIED: bars at about 40 mm from the faces (model-assumptions §6)"
-  stirrups: "UNVERIFIED: D10 at 75 mm (model-assumptions §6); axis cover 30 mm ASSUMED"
+  stirrups: "UNVERIFIED: D10 at 75 mm (model-assumptions §6); axis cover ASSUMED: the hoop tied around the D22 (22.2 mm) bars at 40 mm, 40 - (22.2 + 9.53) / 2 = 24.1 mm, rounded down to 24 mm"
   end_cover: "ASSUMED: 25 mm"
   supports: "UNVERIFIED: supports allow rotation and restrain uplift (model-assumptions §6); cylinder radius 25 mm and zero friction ASSUMED"
   striker.mass: "paper section 4 (400 kg)"

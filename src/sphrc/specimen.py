@@ -69,8 +69,9 @@ def bar_axes(spec, n):
 
 
 def _check_geometry(spec):
-    """Every bar and stirrup inside the section and no two bars overlapping, the supports on the
-    beam, a striker no wider than the beam: a ConfigError naming the key otherwise."""
+    """Every bar and stirrup inside the section, no two bars overlapping, every bar inside the
+    stirrups' hoop and clear of it, the supports on the beam, a striker no wider than the beam:
+    a ConfigError naming the key otherwise."""
     L, b, d = spec["length"], spec["width"], spec["depth"]
     axes = []  # (key, y, z, diameter) of every bar
     for n, layer in enumerate(spec["longitudinal_bars"]):
@@ -98,6 +99,14 @@ def _check_geometry(spec):
             raise ConfigError(f"config key 'stirrups.axis_cover' = {st['axis_cover']} is not allowed: a "
                               f"{dia * 1e3:g} mm stirrup lies inside the section for {dia / 2:g} <= axis_cover "
                               f"< {min(b, d) / 2:g}")
+        for key, y, z, dia_bar in axes:  # a bar lies inside the hoop, clear of its legs
+            clear = (dia + dia_bar) / 2
+            room = min(z - st["axis_cover"], d - st["axis_cover"] - z, b / 2 - st["axis_cover"] - abs(y))
+            if room < clear - 1e-9:
+                raise ConfigError(f"config key 'stirrups.axis_cover' = {st['axis_cover']} is not allowed with "
+                                  f"'{key}': a bar at y = {y:g}, z = {z:g} lies {room * 1e3:.1f} mm from a "
+                                  f"stirrup leg, less than the {clear * 1e3:.1f} mm that keeps the {dia_bar * 1e3:g} "
+                                  f"mm bar and the {dia * 1e3:g} mm stirrup apart inside the hoop")
         if st["first"] > L / 2 - spec["end_cover"]:
             raise ConfigError(f"config key 'stirrups.first' = {st['first']} is not allowed: the first stirrup "
                               f"must lie within the bars, at most {L / 2 - spec['end_cover']:g} from mid-span")
