@@ -49,6 +49,18 @@ bond:
   s3: 0.004
   alpha: 0.4
   tau_f_ratio: 0.4
+bond_laws:  # sensitivity variants of the bond, named by a specimen's `bond` key
+  perfect_bond:
+    law: elastic
+    stiffness: 1.0
+  fib2010_other_bond:
+    law: fib2010
+    tau_max_factor: 1.25
+    s1: 0.0018
+    s2: 0.0036
+    s3: 0.004
+    alpha: 0.4
+    tau_f_ratio: 0.4
 provenance:
   concrete.density: 'thesis Table 8.1 p100 [82]: 2384 kg/m3 (batches 2364 / 2404)'
   concrete.compressive_strength: 'thesis Table 8.1 p100 [82]: f_cm = 36.8 MPa (150
@@ -75,3 +87,8 @@ provenance:
     4.72 MPa (doubted by the authors; a sensitivity variant)'
   concrete_E_plus10, concrete_E_minus10: 'sensitivity variants: the Eurocode 2 E_cm
     +-10 % (E was not measured)'
+  bond_laws.perfect_bond: 'sensitivity variant: the perfect-bond limit, a stiff linear bond spring
+    (k = E_c / d, the schema default), no slip dissipation'
+  bond_laws.fib2010_other_bond: 'sensitivity variant: fib Model Code 2010, 6.1.1, Table 6.1-1,
+    pull-out failure, all other bond conditions (tau_max = 1.25 sqrt(f_ck), s1 = 1.8 mm, s2 =
+    3.6 mm, alpha = 0.4, tau_f = 0.4 tau_max); s3 as the base case'

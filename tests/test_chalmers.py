@@ -179,3 +179,32 @@ def test_sensitivity_figure(tmp_path):
     png = tmp_path / "s.png"
     plot_sensitivity(study(), "S1616", png, tmp_path / "s.pdf")
     assert matplotlib.image.imread(png).std() > 0.01 and (tmp_path / "s.pdf").read_bytes()[:4] == b"%PDF"
+
+
+def test_a_specimen_names_its_bond_law_and_an_unknown_one_is_refused():
+    """The bond-law variants of the sensitivity study: without a ``bond`` key a specimen gets
+    the materials file's ``bond``; with one, the named entry of ``bond_laws`` (MC2010 Table
+    6.1-1, all other bond conditions: tau_max 1.25 sqrt(f_ck), s1 1.8 mm, s2 3.6 mm), and the
+    members built from it carry that law; a name the file lacks stops with the key and the names
+    it has."""
+    from sphrc.bond import BP_LAW, BP_S1, BP_TMAX, ELASTIC_BOND, FIB2010
+    from sphrc.impact import bond_law
+
+    mats = load_yaml(ROOT / "resources/materials_chalmers2018_sensitivity.yaml")
+    folder = ROOT / "resources/specimens/chalmers-sensitivity"
+    assert bond_law(mats, load_specimen(folder / "S-base.yaml"))["tau_max_factor"] == 2.5
+    other = bond_law(mats, load_specimen(folder / "S-bond-other.yaml"))
+    assert (other["tau_max_factor"], other["s1"], other["s2"]) == (1.25, 1.8e-3, 3.6e-3)
+    rows = {}
+    for name in ("S-base", "S-bond-perfect", "S-bond-other"):
+        sim = ImpactSimulation({"specimen": str(folder / f"{name}.yaml"),
+                                "materials": str(ROOT / "resources/materials_chalmers2018_sensitivity.yaml"),
+                                "drop_height": 5.0, "spacing": 0.025, "time": {"end": 1e-4, "output_interval": 1e-4}})
+        rows[name] = sim.members.bond_params[0]
+    assert rows["S-base"][BP_LAW] == FIB2010 and rows["S-bond-perfect"][BP_LAW] == ELASTIC_BOND
+    assert rows["S-bond-other"][BP_TMAX] == pytest.approx(0.5 * rows["S-base"][BP_TMAX], rel=1e-12)
+    assert rows["S-bond-other"][BP_S1] == pytest.approx(1.8 * rows["S-base"][BP_S1], rel=1e-12)
+    spec = load_specimen(folder / "S-base.yaml")
+    spec["bond"] = "splitting"
+    with pytest.raises(ConfigError, match=r"'bond' = 'splitting' is not allowed: .* \['fib2010_other_bond', 'perfect_bond'\]"):
+        bond_law(mats, spec)

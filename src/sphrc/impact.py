@@ -71,6 +71,19 @@ def load_impact_case(path_or_dict):
     return c
 
 
+def bond_law(materials_file, spec):
+    """The validated bond law of a specimen: the materials file's ``bond``, or the entry of its
+    ``bond_laws`` that the specimen names in ``bond``."""
+    law = materials_file.get("bond", {})
+    if "bond" in spec:
+        laws = materials_file.get("bond_laws", {})
+        if spec["bond"] not in laws:
+            raise ConfigError(f"specimen key 'bond' = {spec['bond']!r} is not allowed: the materials file's "
+                              f"bond_laws has {sorted(laws)}")
+        law = laws[spec["bond"]]
+    return validate(dict(law), load_schema("case")["properties"]["bond"])
+
+
 def impact_speed(case):
     """Striker speed at impact of a validated case: ``impact_speed`` if given (a measured
     value), else sqrt(2 |g| H) (loading: drop), else the displacement-control speed."""
@@ -117,8 +130,7 @@ class ImpactSimulation(Simulation):
             _place(body, model.X, dx / 2, c["gap"] if body.moving else 0.0)
         probes = {"midspan_bottom": [0.0, 0.0, 0.0], "midspan_top": [0.0, 0.0, d],
                   "midspan_mid_height": [0.0, 0.0, d / 2], "support_mid_height": [span / 2, 0.0, d / 2]}
-        bond = validate(dict(load_yaml(c["materials"]).get("bond", {})),
-                        load_schema("case")["properties"]["bond"])
+        bond = bond_law(load_yaml(c["materials"]), spec)
         super().__init__(c, assemble(particles, model.materials, model.planes, rigid, probes, c["solver"],
                                      c["gravity"], model.reinforcement_lines(), bond))
         inelastic = [m["model"] for m in model.materials] == ["concrete"] + ["steel"] * (len(model.materials) - 1)

@@ -11,6 +11,7 @@ properties:
   depth: {type: number, exclusiveMinimum: 0, description: "Section depth, m."}
   width: {type: number, exclusiveMinimum: 0, description: "Section width, m."}
   concrete: {type: string, default: concrete, description: "Name of the concrete in the materials file."}
+  bond: {type: string, description: "Name of the bar-concrete bond law in the materials file's bond_laws (default: the file's bond)."}
   end_cover:
     type: number
     minimum: 0
