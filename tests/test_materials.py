@@ -6,7 +6,7 @@ from numpy.testing import assert_allclose
 
 from sphrc.config import ConfigError, check_material
 from sphrc.dif import compression_dif, steel_dif, tension_dif
-from sphrc.material_point import _solve_step, drive, hydrostatic, uniaxial
+from sphrc.material_point import _solve_step, biaxial, confined, drive, hydrostatic, uniaxial
 from sphrc.materials import MaterialTable, drucker_prager_constants
 from sphrc.state import NSTATE, S_EPSP, S_EQPS, S_EVP, S_FRAME, S_SEFF
 
@@ -128,6 +128,55 @@ def test_cap_strain_scale_speeds_up_hardening():
     ev = ds.volumetric_plastic_strain.values
     assert_allclose(-i1[ev < 0], 2.5 * FC / (1 + np.exp(50.0 * ev[ev < 0])), rtol=1e-6)
     assert -i1[-1] > 1.6 * FC
+
+
+# --- strength under multiaxial compression --------------------------------------------------
+# References: Kupfer, Hilsdorf & Ruesch (1969, ACI J. 66(8)), equibiaxial strength 1.16 f'c;
+# Richart, Brandtzaeg & Brown (1928, Univ. Illinois Eng. Exp. Sta. Bull. 185), axial strength
+# f'c + 4.1 sigma_3 under a lateral confining pressure sigma_3.
+COMPRESSION_CALIBRATED = {"dp_calibration": "triaxial", "cap_height_factor": 5.0}
+
+
+def compressive_strength(segment, **kw):
+    """Peak axial compressive stress / f'c of the test concrete (rates off) along ``segment``."""
+    ds = drive(concrete(rate_effects=NO_RATE, **kw), [segment])
+    return -float(ds.stress.values[:, 0, 0].min()) / FC
+
+
+def test_the_printed_cap_weakens_concrete_under_biaxial_and_confined_compression():
+    # finding 6 with the cap as printed (h' = 2.5 f'c, c = 1): the cap starts at the mean
+    # pressure h' / 6 = 0.42 f'c, below that of the biaxial calibration point (0.77 f'c), so
+    # it caps the equibiaxial strength at -I1 / 2 = h' / 4 = 0.625 f'c (hardening to 0.630
+    # f'c within 0.6 % strain: tolerance 1 %), and a lateral pressure of 0.2 f'c lowers the
+    # axial strength below f'c instead of raising it to 1.82 f'c (Richart)
+    assert compressive_strength(biaxial(1e-5, -0.006, 600)) == pytest.approx(0.625, rel=0.01)
+    assert compressive_strength(confined(1e-5, -0.01, 1000, -0.2 * FC)) < 1.0
+
+
+@pytest.mark.parametrize("kw", [
+    pytest.param({}, marks=pytest.mark.xfail(strict=True, reason="finding 6: the printed cap gives 0.63 f'c "
+                                             "biaxially and 0.87 f'c at sigma_3 = 0.2 f'c")),
+    COMPRESSION_CALIBRATED], ids=["printed", "calibrated"])
+def test_multiaxial_compressive_strength_against_kupfer_and_richart(kw):
+    # the option dp_calibration: triaxial (the cone through f'c with Richart's slope, alpha =
+    # 3 (4.1 - 1) / (4.1 + 2) = 1.52) with the cap at h' = 5 f'c (onset at 0.83 f'c mean
+    # pressure, above every calibration point): confined strength within 2 % of Richart at
+    # sigma_3 = 0.05-0.2 f'c (measured to 1e-8: the cone passes through those points) and the
+    # equibiaxial strength within 10 % of Kupfer's 1.16 f'c (measured 1.26 f'c, +8.5 %: a cone
+    # this steep has no biaxial limit of its own, the cap sets it; 10 % is the spread between
+    # Kupfer's equal-biaxial 1.16 and his 1.25 at a stress ratio of 0.5)
+    for s3 in (0.05, 0.1, 0.2):
+        assert compressive_strength(confined(1e-5, -0.01, 1000, -s3 * FC), **kw) == pytest.approx(1 + 4.1 * s3, rel=0.02)
+    assert compressive_strength(biaxial(1e-5, -0.006, 600), **kw) == pytest.approx(1.16, rel=0.10)
+    assert compressive_strength(uniaxial(1e-5, -0.004, 400), **kw) == pytest.approx(1.0, rel=1e-3)
+
+
+def test_held_stress_must_be_a_solved_component():
+    from sphrc.material_point import segments_from_config
+
+    with pytest.raises(ConfigError, match=r"'path.0.held_stress' names \['yy'\], not allowed"):
+        segments_from_config([{"kind": "general", "L": np.zeros((3, 3)).tolist(), "duration": 1.0, "steps": 1,
+                               "stress_free": ["zz"], "held_stress": {"yy": -1e6}}])
 
 
 def random_paths(seed, n=6, compressive=True):

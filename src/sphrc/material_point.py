@@ -3,7 +3,8 @@
 It calls the same point-wise update as the SPH loop (materials._update_stress). A path is a
 list of segments; in each, the velocity gradient L is prescribed except for the components
 listed as ``stress_free``, whose strain rates are found at every step (elastic-compliance
-fixed-point iteration) so that those stress components stay zero (e.g. uniaxial stress).
+fixed-point iteration) so that those stress components stay zero (e.g. uniaxial stress) or
+at the value ``held_stress`` gives them (a confining pressure).
 """
 
 import copy
@@ -28,6 +29,21 @@ def uniaxial(rate, strain, steps, axis="xx"):
     return {"L": L, "duration": abs(strain / rate), "steps": steps, "stress_free": free}
 
 
+def confined(rate, strain, steps, lateral):
+    """Segment: compression along xx to total strain ``strain`` at |rate| (1/s) with yy and zz
+    held at the stress ``lateral`` (Pa; negative: confining pressure), a triaxial test."""
+    L = np.zeros((3, 3))
+    L[0, 0] = np.sign(strain) * abs(rate)
+    return {"L": L, "duration": abs(strain / rate), "steps": steps, "stress_free": ["yy", "zz"],
+            "held_stress": {"yy": lateral, "zz": lateral}}
+
+
+def biaxial(rate, strain, steps):
+    """Segment: equal strain rates along xx and yy to ``strain``, zz stress-free (plane stress)."""
+    L = np.diag([1.0, 1.0, 0.0]) * np.sign(strain) * abs(rate)
+    return {"L": L, "duration": abs(strain / rate), "steps": steps, "stress_free": ["zz"]}
+
+
 def hydrostatic(rate, volumetric_strain, steps):
     """Segment: equal normal strain rates, trace(eps) reaching ``volumetric_strain``."""
     L = np.eye(3) * np.sign(volumetric_strain) * abs(rate) / 3.0
@@ -49,8 +65,12 @@ def segments_from_config(path):
             missing = [k for k in ("L", "duration") if k not in seg]
             if missing:
                 raise ConfigError(f"config section 'path.{n}' (general) lacks required key(s) {missing}")
+            held = set(seg["held_stress"]) - set(seg["stress_free"])
+            if held:
+                raise ConfigError(f"config key 'path.{n}.held_stress' names {sorted(held)}, not allowed: "
+                                  "only components listed in stress_free can be held")
             segs.append({"L": np.array(seg["L"], float), "duration": seg["duration"],
-                         "steps": seg["steps"], "stress_free": seg["stress_free"]})
+                         "steps": seg["steps"], "stress_free": seg["stress_free"], "held_stress": seg["held_stress"]})
     return segs
 
 
@@ -79,10 +99,12 @@ def drive(material, segments, spacing=0.01, state=None, stress=None):
     t = 0.0
     for seg in segments:
         dt = seg["duration"] / seg["steps"]
-        free = [AXES[k] for k in seg.get("stress_free", [])]
+        names = seg.get("stress_free", [])
+        free = [AXES[k] for k in names]
+        target = np.array([seg.get("held_stress", {}).get(k, 0.0) for k in names])
         L = np.array(seg["L"], dtype=float)
         for _ in range(seg["steps"]):
-            new, st_new, L = _solve_step(model, prm, st, sig, L, free, dt, E, nu)
+            new, st_new, L = _solve_step(model, prm, st, sig, L, free, dt, E, nu, target)
             sig, st = new, st_new
             D = 0.5 * (L + L.T)
             Wsp = 0.5 * (L - L.T)
@@ -99,26 +121,43 @@ def _validated_material(material):
     return case["material"]
 
 
-def _solve_step(model, prm, st, sig, L, free, dt, E, nu):
-    """One step; the ``free`` strain-rate components are iterated until their stress is zero."""
+def _solve_step(model, prm, st, sig, L, free, dt, E, nu, target=None):
+    """One step; the ``free`` strain-rate components are iterated until their stress is
+    ``target`` (default zero)."""
+    target = np.zeros(len(free)) if target is None else target
     L = L.copy()
     out = np.empty((3, 3))
     work = np.empty((WORK_MATRICES, 3, 3))
-    for _ in range(60):
+
+    def residual(L):
         trial = st.copy()
         _update_stress(model, prm, trial, sig, L, dt, out, work)
-        if not free:
-            break
-        residual = np.array([out[a, b] for a, b in free])
-        scale = max(np.abs(out).max(), 1e-6 * E)  # an open crack carries ~0: round-off of the effective stress
-        if np.abs(residual).max() <= 1e-9 * scale:
-            break
-        # Newton-like correction with the elastic stiffness of the free components
-        dD = np.linalg.solve(_elastic_block(free, E, nu), -residual) / dt
+        return np.array([out[a, b] for a, b in free]) - target, trial
+
+    def shifted(L, dD):
+        L = L.copy()
         for (a, b), d in zip(free, dD):
             L[a, b] += d
             if a != b:
                 L[b, a] += d  # symmetric: the spin is unchanged
+        return L
+
+    for it in range(60):
+        r, trial = residual(L)
+        if not free:
+            break
+        scale = max(np.abs(out).max(), 1e-6 * E)  # an open crack carries ~0: round-off of the effective stress
+        if np.abs(r).max() <= 1e-9 * scale:
+            break
+        # Newton-like correction with the elastic stiffness of the free components; after a
+        # few iterations (plastic flow, where the elastic slope overshoots) a finite-difference
+        # tangent
+        jac = _elastic_block(free, E, nu) * dt
+        if it >= 5:
+            h = 1e-6 * max(np.abs(L).max(), 1e-12)
+            jac = np.column_stack([(residual(shifted(L, h * np.eye(len(free))[k]))[0] - r) / h
+                                   for k in range(len(free))])
+        L = shifted(L, np.linalg.solve(jac, -r))
     else:
         raise RuntimeError("material point: stress-free components did not converge")
     return out.copy(), trial, L

@@ -42,6 +42,10 @@ def drucker_prager_constants(mat):
     if mat["dp_calibration"] == "tension":
         ft = mat["tensile_strength"]
         return 3 * (fc - ft) / (fc + ft), 2 * fc * ft / (fc + ft)
+    if mat["dp_calibration"] == "triaxial":  # through f'c with the slope of sigma_1 = f'c + k_R sigma_3
+        kr = mat["confinement_factor"]
+        alpha = 3 * (kr - 1) / (kr + 2)
+        return alpha, fc * (1 - alpha / 3)
     fbc = mat["biaxial_strength_ratio"] * fc
     alpha = 3 * (fbc - fc) / (2 * fbc - fc)
     return alpha, fc * (1 - alpha / 3)
@@ -63,7 +67,7 @@ def parameter_row(mat, spacing):
     elif mat["model"] == "concrete":
         row[P_FC], row[P_FT] = mat["compressive_strength"], mat["tensile_strength"]
         row[P_ALPHA], row[P_KDP] = drucker_prager_constants(mat)
-        row[P_HCAP] = 2.5 * mat["compressive_strength"]
+        row[P_HCAP] = mat["cap_height_factor"] * mat["compressive_strength"]
         row[P_CAPSCALE] = mat["cap_strain_scale"]
         row[P_GF] = mat["fracture_energy"]
         row[P_SHEAR] = mat["shear_retention"]

@@ -84,12 +84,20 @@ properties:
         description: "Concrete: fracture energy G_f, N/m (default 120); sets the crack-band softening."
       dp_calibration:
         type: string
-        enum: [biaxial, tension]
-        description: "Concrete: Drucker-Prager alpha, k from f'c and the biaxial strength (biaxial, default; tension then by the damage cut-off) or from f'c and f_t (tension)."
+        enum: [biaxial, triaxial, tension]
+        description: "Concrete: Drucker-Prager alpha, k from f'c and the biaxial strength (biaxial, default; tension then by the damage cut-off), from f'c and the confined strength sigma_1 = f'c + confinement_factor sigma_3 (triaxial: alpha = 3 (k_R - 1) / (k_R + 2)) or from f'c and f_t (tension)."
       biaxial_strength_ratio:
         type: number
         exclusiveMinimum: 1
         description: "Concrete: equibiaxial compressive strength / f'c for the biaxial calibration (default 1.16)."
+      confinement_factor:
+        type: number
+        exclusiveMinimum: 1
+        description: "Concrete: k_R of the confined strength sigma_1 = f'c + k_R sigma_3 for the triaxial calibration (default 4.1, Richart, Brandtzaeg & Brown 1928)."
+      cap_height_factor:
+        type: number
+        exclusiveMinimum: 0
+        description: "Concrete: h' / f'c of the plane cap -I1 <= h' / (1 + exp(c ev_p)) (default 2.5, eq. 10b as printed: the cap starts at a mean pressure of 0.42 f'c and limits the equibiaxial strength to 0.63 f'c)."
       cap_strain_scale:
         type: number
         exclusiveMinimum: 0

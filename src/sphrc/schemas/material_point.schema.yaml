@@ -41,4 +41,10 @@ properties:
           items: {type: string, enum: [xx, yy, zz, xy, xz, yz]}
           default: []
           description: "general: components held at zero stress (their strain rates are solved for)."
+        held_stress:
+          type: object
+          additionalProperties: false
+          default: {}
+          description: "general: stress (Pa) at which some of the stress_free components are held instead of zero, e.g. a confining pressure {yy: -5.0e6, zz: -5.0e6}."
+          properties: {xx: {type: number}, yy: {type: number}, zz: {type: number}, xy: {type: number}, xz: {type: number}, yz: {type: number}}
         steps: {type: integer, minimum: 1, description: "Number of increments."}
