@@ -369,3 +369,22 @@ def test_an_open_crack_keeps_the_retained_shear_stiffness(beta):
     work = sum(np.trapezoid(s[:, a, b], eps[:, a, b]) * (1 if a == b else 2) for a in range(3) for b in range(a, 3))
     stored = beta * 2 * G * 5e-5 ** 2  # 2 x (1/2 sigma_xy eps_xy)
     assert_allclose(float(ds.damage_dissipation[-1]) + stored, work, rtol=0.01)
+
+
+def test_material_point_examples_run_and_hold_their_confinement():
+    # every example of examples/material_points validates and runs; the triaxial one holds
+    # its lateral stresses at the configured -8.4 MPa at every step (to 1e-9 of the largest
+    # stress, the solver's tolerance) and, with the cap as printed, fails at 0.87 f'c (1 %)
+    from pathlib import Path
+
+    from sphrc.material_point import run_config
+
+    folder = Path(__file__).resolve().parents[1] / "examples" / "material_points"
+    for path in sorted(folder.glob("*.yaml")):
+        ds, cfg = run_config(path)
+        assert np.isfinite(ds.stress.values).all(), path.name
+    ds, _ = run_config(folder / "concrete_triaxial.yaml")
+    lateral = ds.stress.values[1:, 1, 1], ds.stress.values[1:, 2, 2]
+    for s in lateral:
+        assert_allclose(s, -8.4e6, rtol=0, atol=1e-9 * FC)
+    assert -ds.stress.values[:, 0, 0].min() == pytest.approx(0.87 * FC, rel=0.01)

@@ -34,12 +34,8 @@ class Assembly:
     active: np.ndarray  # (N,) bool: the particle belongs to the SPH continuum (not a bar node)
     nl: NeighbourList  # pairs of the continuum
     members: Members | None  # bonded truss members of the reinforcement
-    G: np.ndarray  # (pairs, 3) corrected gradient weights G_ij
-    Gsum: np.ndarray  # (N, 3) their sums per particle
-    Grev: np.ndarray  # (pairs, 3) the reverse weights G_ji
-    pair_reverse: np.ndarray  # (pairs,) index of each pair's reverse pair
-    pair_dX: np.ndarray  # (pairs, 3) reference separation X_j - X_i
-    pair_hg_weight: np.ndarray  # (pairs,) W / |dX|^2 of the hourglass control
+    pairs: tlsph.Pairs  # what the per-step kernels need of the pairs: rows, geometry, weights G_ij, G_ji
+    Gsum: np.ndarray  # (N, 3) sum_j G_ij per particle
     E_contact: np.ndarray  # (N,) Young's modulus in the contact law (0: bar nodes)
     dt_contact: float  # time-step limit of the penalty and bond springs, s
     rigid: list  # rigid bodies (contact.RigidPlane, RigidCylinder, RigidSphere)
@@ -105,7 +101,8 @@ def assemble(particles, materials, planes, rigid, probes, solver, gravity, lines
     if members is not None:  # bond springs: dt <= 1 / w as for contact
         k = members.transverse_stiffness + members.bond_params[:, BP_K0] * members.perimeter_length
         dt_contact = min(dt_contact, float(np.sqrt(p.mass[members.node] / k).min()))
-    return Assembly(p, table, h, planes, active, nl, members, G, Gsum, Grev, reverse, pair_dX, pair_hg_weight,
+    pairs = tlsph.Pairs(nl.offsets, nl.j, nl.mirror, offsets, pair_dX, pair_hg_weight, reverse, G, Grev)
+    return Assembly(p, table, h, planes, active, nl, members, pairs, Gsum,
                     np.where(active, table.E, 0.0),  # bar nodes lie inside the concrete
                     float(dt_contact), list(rigid), dict(probes), solver, np.array(gravity, dtype=float))
 

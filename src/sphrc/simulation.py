@@ -82,8 +82,8 @@ class Simulation:
 
     # --- physics steps -------------------------------------------------------------------
     def _update_deformation(self):
-        p, nl = self.particles, self.nl
-        return tlsph._deformation(p.u, p.v, nl.offsets, nl.j, nl.mirror, self.assembly.G, p.F, p.L, p.J)
+        p = self.particles
+        return tlsph._deformation(self.assembly.pairs, p.u, p.v, p.F, p.L, p.J)
 
     def _compute_forces(self, dt=0.0):
         """Forces and accelerations of the current state; with dt > 0 the reinforcement's
@@ -110,13 +110,12 @@ class Simulation:
     def _pair_forces(self, hg_scale, av_alpha, av_beta):
         """Stress-divergence, hourglass and viscous forces into f_stress, f_hg and f_av
         (tlsph._pair_coefficients, then tlsph._forces) for the current deformation and stress."""
-        p, nl, el, m = self.particles, self.nl, self.materials, self.assembly
-        tlsph._pair_coefficients(m.pair_dX, m.pair_hg_weight, p.x, p.v, p.mass, p.vol, p.rho0, p.J, p.F,
-                                 el.E, el.c, nl.offsets, nl.j, nl.mirror, self._planes, self.h,
+        p, el, m = self.particles, self.materials, self.assembly
+        tlsph._pair_coefficients(m.pairs, p.x, p.v, p.mass, p.vol, p.rho0, p.J, p.F, el.E, el.c, self.h,
                                  self.case["solver"]["hourglass_coefficient"], hg_scale, av_alpha, av_beta,
                                  self._pair_c_hg, self._pair_c_av)
-        tlsph._forces(p.x, p.vol, p.P, nl.offsets, nl.j, nl.mirror, m.Grev, m.Gsum, self._planes,
-                      m.pair_reverse, self._pair_c_hg, self._pair_c_av, self.f_stress, p.f_hg, p.f_av)
+        tlsph._forces(m.pairs, p.x, p.vol, p.P, m.Gsum, self._pair_c_hg, self._pair_c_av, self.f_stress, p.f_hg,
+                      p.f_av)
 
     def _power(self):
         """Power of each recorded work; moving rigid bodies add the contact reaction and gravity

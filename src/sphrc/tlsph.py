@@ -26,6 +26,8 @@ quadratic displacement field, and shocks by Monaghan's artificial viscosity eval
 current configuration.
 """
 
+from collections import namedtuple
+
 import numpy as np
 from numba import prange
 
@@ -35,6 +37,12 @@ from .linalg3 import _inv, _matmul, _sym_eigvals
 from .materials import WORK_MATRICES, _update_stress
 from .neighbours import _reflect, _sign
 from .state import S_DAMAGE
+
+Pairs = namedtuple("Pairs", "offsets nbr mirror planes dX hg_weight reverse G Grev")
+Pairs.__doc__ = """The fixed pair relations the per-step kernels loop over: compressed rows (offsets,
+neighbour index, reflection mask) with the symmetry-plane coordinates the masks reflect
+across, and per pair the reference separation R(X_j) - X_i, the hourglass weight W / |dX|^2,
+the index of the reverse pair and the gradient weights G_ij and G_ji."""
 
 
 @kernel(inline="always")
@@ -219,8 +227,9 @@ def _deformation_at(i, u, v, offsets, nbr, mirror, G, F, L, Fd, Finv):
 
 
 @kernel(parallel=True, fastmath=True)
-def _deformation(u, v, offsets, nbr, mirror, G, F, L, J):
+def _deformation(pairs, u, v, F, L, J):
     """F, L = dF/dt F^-1 and J = det F of every particle from displacements u; returns min J."""
+    offsets, nbr, mirror, G = pairs.offsets, pairs.nbr, pairs.mirror, pairs.G
     n = u.shape[0]
     nchunk = _chunks(n)
     for c in prange(nchunk):
@@ -283,13 +292,14 @@ def _separation(x, i, j, m, planes):
 
 
 @kernel(parallel=True, fastmath=True)
-def _pair_coefficients(dX, hg_w, x, v, mass, vol, rho0, J, F, E, c, offsets, nbr, mirror, planes,
-                       h, alpha_hg, hg_scale, av_alpha, av_beta, c_hg, c_av):
+def _pair_coefficients(pairs, x, v, mass, vol, rho0, J, F, E, c, h, alpha_hg, hg_scale, av_alpha, av_beta,
+                       c_hg, c_av):
     """The hourglass and viscous force of each pair along x_ij, f_i = c x_ij: hourglass control
     (its stiffness scaled by hg_scale_i hg_scale_j, i.e. max(1 - d, floor) per particle for
     damaged concrete, see _damage_scale) and Monaghan viscosity. Both are equal and opposite for
     the reverse pair (j, i) (for an image pair, mirrored), so only the pairs with j >= i are
     computed; the others are left 0 and read through the reverse index in _forces."""
+    offsets, nbr, mirror, planes, dX, hg_w = pairs.offsets, pairs.nbr, pairs.mirror, pairs.planes, pairs.dX, pairs.hg_weight
     n = x.shape[0]
     eps_h2 = 0.01 * h * h
     use_av = av_alpha > 0.0 or av_beta > 0.0
@@ -340,9 +350,10 @@ def _pair_coefficients(dX, hg_w, x, v, mass, vol, rho0, J, F, E, c, offsets, nbr
 
 
 @kernel(parallel=True, fastmath=True)
-def _forces(x, vol, P, offsets, nbr, mirror, Grev, Gsum, planes, reverse, c_hg, c_av, f_stress, f_hg, f_av):
+def _forces(pairs, x, vol, P, Gsum, c_hg, c_av, f_stress, f_hg, f_av):
     """Pair forces on every particle: the stress divergence, and the hourglass and viscous
     forces c x_ij of _pair_coefficients (of the pair itself if j >= i, else of its reverse)."""
+    offsets, nbr, mirror, planes, reverse, Grev = pairs.offsets, pairs.nbr, pairs.mirror, pairs.planes, pairs.reverse, pairs.Grev
     n = x.shape[0]
     for i in prange(n):
         fs0 = vol[i] * (P[i, 0, 0] * Gsum[i, 0] + P[i, 0, 1] * Gsum[i, 1] + P[i, 0, 2] * Gsum[i, 2])
