@@ -152,14 +152,14 @@ def test_specimen_model_from_the_section_analysis():
     and 4 M_u / L less w L / 2; the equivalent mass 0.33 rho b d L (Biggs, plastic)."""
     spec = load_specimen(ROOT / "resources/specimens/S1616.yaml")
     materials = load_yaml(ROOT / "resources/materials.yaml")["materials"]
-    model, derived = specimen_model(spec, materials)
+    model, derived = specimen_model(spec, materials, None, 9.81)
     L = spec["span"]
     assert_allclose(model.m2, 0.33 * 2400 * 0.15 * 0.25 * L)
     assert_allclose(model.beam.unloading[0], 48 * derived["flexural_rigidity_Nm2"] / L ** 3)
     assert_allclose(model.beam.force[-1], 4 * derived["plastic_moment_Nm"] / L - 2400 * 9.81 * 0.15 * 0.25 * L / 2)
     assert model.m1 == 400.0
     with pytest.raises(ConfigError, match="mass_factor"):
-        specimen_model(spec, materials, {"mass_factor": 1.5})
+        specimen_model(spec, materials, {"mass_factor": 1.5}, 9.81)
 
 
 def test_run_case_dataset(tmp_path):

@@ -57,13 +57,14 @@ def run_reduced_benchmark(specimen="resources/specimens/S1616.yaml", materials="
                           cases=10_000, figure=None, printer=print):
     """Time a 2DOF design sweep of ``cases`` drops (sqrt(cases) masses x speeds) of a specimen,
     after a compiling warm-up; optionally draw its design chart (no SPH runs or tests on it)."""
-    from .config import load_yaml
+    from .config import load_yaml, standard_gravity
     from .reduced import design_sweep
     from .specimen import load_specimen
 
     spec, mats = load_specimen(specimen), load_yaml(materials)["materials"]
     side = int(round(np.sqrt(cases)))
     chart = {"mass_range": [0.1, 2.0], "speed_range": [1.0, 10.0]}
+    chart = {**chart, "gravity": standard_gravity()}
     design_sweep(spec, mats, {}, points=[2, 2], **chart)  # compile
     t0 = time.perf_counter()
     ds = design_sweep(spec, mats, {}, points=[side, side], **chart)

@@ -79,6 +79,12 @@ def schema_default(name, path):
     return node["default"]
 
 
+def standard_gravity():
+    """|g| of the impact schema's default gravity vector, m/s^2: for what has no case of its own
+    (a design chart over masses and speeds)."""
+    return float(np.linalg.norm(schema_default("impact", "gravity")))
+
+
 def _describe(err):
     key = ".".join(str(p) for p in err.absolute_path) or "<top level>"
     desc = err.schema.get("description", "")

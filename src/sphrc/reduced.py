@@ -136,9 +136,10 @@ def load_options(options):
     return validate(dict(options or {}), load_schema("reduced"))
 
 
-def specimen_model(spec, materials, options=None, gravity=9.81):
-    """The 2DOF model of a validated specimen with its materials (resources/materials.yaml).
-    Returns (TwoDOF, dict of the derived inputs with units in the key names)."""
+def specimen_model(spec, materials, options, gravity):
+    """The 2DOF model of a validated specimen with its materials (resources/materials.yaml),
+    ``gravity`` |g| in m/s^2. Returns (TwoDOF, dict of the derived inputs with units in the key
+    names)."""
     from .config import check_material
     from .section import specimen_section
 
@@ -245,9 +246,10 @@ def aggregate(runs):
     return out
 
 
-def design_sweep(spec, materials, options, mass_range, speed_range, points, gravity=9.81):
+def design_sweep(spec, materials, options, mass_range, speed_range, points, gravity):
     """2DOF measurements of a specimen over drop mass (``mass_range`` x its striker mass) x
-    impact speed, on a points[0] x points[1] grid, as a Dataset."""
+    impact speed, on a points[0] x points[1] grid, as a Dataset; ``gravity`` |g| in m/s^2 (a
+    drop case's, or config.standard_gravity())."""
     model, derived = specimen_model(spec, materials, options, gravity)
     opt = load_options(options)
     masses = np.linspace(*mass_range, points[0]) * model.m1

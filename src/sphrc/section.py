@@ -118,9 +118,9 @@ def specimen_section(spec, materials):
                    conc["youngs_modulus"], layers)
 
 
-def rigid_plastic_estimate(spec, materials, drop_height, g=9.81):
+def rigid_plastic_estimate(spec, materials, drop_height, g):
     """Section capacities of a specimen, its static collapse load 4 M_p / span and the
-    rigid-plastic peak deflection m g H / P_collapse of the drop (model-assumptions §7)."""
+    rigid-plastic peak deflection m g H / P_collapse of the drop (model-assumptions §7); g in m/s^2."""
     res = specimen_section(spec, materials).capacities(span=spec["span"])
     res["drop_energy"] = spec["striker"]["mass"] * g * drop_height
     res["rigid_plastic_deflection"] = res["drop_energy"] / res["P_collapse"]
