@@ -26,6 +26,7 @@ from .config import load_case
 from .recorder import Recorder
 from .reinforcement import _bond_forces, _truss_forces
 
+
 class InstabilityError(RuntimeError):
     """The state became non-finite at simulated ``time`` (the message names the step and the
     particle); the run's history up to that point stays on the simulation."""
