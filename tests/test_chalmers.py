@@ -208,3 +208,20 @@ def test_a_specimen_names_its_bond_law_and_an_unknown_one_is_refused():
     spec["bond"] = "splitting"
     with pytest.raises(ConfigError, match=r"'bond' = 'splitting' is not allowed: .* \['fib2010_other_bond', 'perfect_bond'\]"):
         bond_law(mats, spec)
+
+
+def test_rate_effects_false_turns_every_materials_rate_effects_off():
+    """An impact case with ``rate_effects: false`` (a quasi-static test) runs every concrete and
+    steel of its materials file without strain-rate factors, whatever the file says; by
+    default the file's settings hold (here: all on)."""
+    from sphrc.state import P_CRATE, P_SRATE, P_TRATE
+
+    flags = {}
+    for rates in (True, False):
+        sim = ImpactSimulation({"specimen": str(ROOT / "resources/specimens/Chalmers-10kg.yaml"),
+                                "materials": str(ROOT / "resources/materials_chalmers2018.yaml"),
+                                "loading": "displacement_control", "rate_effects": rates, "spacing": 0.025,
+                                "time": {"end": 1e-4, "output_interval": 1e-4}})
+        prm = sim.materials.params
+        flags[rates] = (prm[0, P_CRATE], prm[0, P_TRATE], prm[1, P_SRATE])
+    assert flags[True] == (1.0, 1.0, 1.0) and flags[False] == (0.0, 0.0, 0.0)

@@ -94,7 +94,7 @@ def test_quarter_and_full_models_agree(tmp_path):
 @pytest.mark.xfail(strict=True, reason="open: with the bars as bonded truss members and the hourglass control "
                    "the first yield of the bottom bars comes at +20 % of 4 M_y / L (107 vs 89 kN; +12 % before); "
                    "not yet understood (hourglass stiffness, bond slip or load spread)")
-def test_quasi_static_bending_first_yield_load(tmp_path):
+def test_quasi_static_bending_first_yield_load():
     # acceptance: quasi-static three-point bending (displacement control at 0.1 m/s, about 20
     # beam periods to yield, coarse dx = 25 mm, rates off): the load at which the bottom bars
     # first yield lies within 15 % of the section analysis, P_y = 4 M_y / L. Measured +12 %:
@@ -102,12 +102,8 @@ def test_quasi_static_bending_first_yield_load(tmp_path):
     from sphrc.reinforcement import E_EQPS
     from sphrc.specimen import BAR_KIND
 
-    mats = load_yaml(ROOT / "resources" / "materials.yaml")["materials"]
-    for m in mats.values():
-        m["rate_effects"] = {"compression": False, "tension": False} if m["model"] == "concrete" else {"yield": False}
-    (tmp_path / "static.yaml").write_text(yaml.safe_dump({"materials": mats}))
     v = 0.1
-    case = impact_case(materials=str(tmp_path / "static.yaml"), loading="displacement_control",
+    case = impact_case(rate_effects=False, loading="displacement_control",
                        loading_velocity=v, gap=0.0, gravity=[0.0, 0.0, 0.0], snapshots=[],
                        time={"end": 0.016 / v, "output_interval": 1e-3})
     case.pop("drop_height")

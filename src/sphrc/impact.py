@@ -101,6 +101,10 @@ class ImpactSimulation(Simulation):
         c = load_impact_case(case)
         self.spec = spec = load_specimen(c["specimen"])
         materials = load_yaml(c["materials"])["materials"]
+        if not c["rate_effects"]:  # a quasi-static test
+            off = {"concrete": {"compression": False, "tension": False}, "steel": {"yield": False}}
+            materials = {k: {**m, "rate_effects": off[m["model"]]} if m.get("model") in off else m
+                         for k, m in materials.items()}
         dx = c["spacing"]
         if "particles" in c:
             self.model = model = load_specimen_model(c["particles"], spec, materials, dx, c["model"],

@@ -18,6 +18,7 @@ properties:
     default: drop
     description: "drop: a free striker with the drop mass; displacement_control: the striker moves down at loading_velocity (quasi-static bending)."
   loading_velocity: {type: number, exclusiveMinimum: 0, default: 0.05, description: "Striker speed under displacement control, m/s."}
+  rate_effects: {type: boolean, default: true, description: "false: the strain-rate effects of every material off, whatever the materials file says (a quasi-static test)."}
   model: {type: string, enum: [quarter, half, full], default: quarter, description: "Modelled part of the beam (symmetry planes x = 0 and y = 0 for quarter, x = 0 for half)."}
   spacing: {type: number, exclusiveMinimum: 0, description: "Particle spacing dx, m."}
   gap: {type: number, minimum: 0, default: 0.001, description: "Initial clearance between the striker tip and the beam, m."}
