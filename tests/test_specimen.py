@@ -54,10 +54,10 @@ def test_quarter_half_full_masses_scale():
     # the whole beam by hand: 1.7 x 0.25 x 0.15 m of concrete at 2400 kg/m^3 (153.0 kg), plus
     # the steel's excess density 7850 - 2400 in 4 D16 bars of 1.65 m (198.6 mm^2) and 22 D10 hoops
     # (71.33 mm^2, stirrups every 75 mm from 37.5 mm, axis perimeter 2 (0.096 + 0.196) m): 165.1 kg.
-    # Tolerance 0.5 %: the generator takes the bar volume out of the concrete exactly (mass to
-    # round-off), the hand count rounds the bar areas to 4 digits.
+    # The generator takes the steel volume out of the concrete exactly, so the two agree to
+    # round-off (measured 2e-16); tolerance 1e-9.
     hand = 1.7 * 0.25 * 0.15 * 2400 + (7850 - 2400) * (4 * 198.6e-6 * 1.65 + 22 * 71.33e-6 * 2 * (0.096 + 0.196))
-    assert masses["full"] == pytest.approx(hand, rel=5e-3)
+    assert masses["full"] == pytest.approx(hand, rel=1e-9)
 
 
 def test_missing_material_and_bad_geometry_are_rejected():
