@@ -2,9 +2,10 @@
 
 It calls the same point-wise update as the SPH loop (materials._update_stress). A path is a
 list of segments; in each, the velocity gradient L is prescribed except for the components
-listed as ``stress_free``, whose strain rates are found at every step (elastic-compliance
-fixed-point iteration) so that those stress components stay zero (e.g. uniaxial stress) or
-at the value ``held_stress`` gives them (a confining pressure).
+listed as ``stress_free``, whose strain rates are found at every step (Newton iteration,
+with the elastic stiffness first and a finite-difference tangent once the material flows) so
+that those stress components stay zero (e.g. uniaxial stress) or at the value ``held_stress``
+gives them (a confining pressure).
 """
 
 import copy
@@ -20,34 +21,36 @@ from .state import (NSTATE, S_DAMAGE, S_DIF_C, S_DIF_T, S_EPSP, S_EQPS, S_EVP, S
 AXES = {"xx": (0, 0), "yy": (1, 1), "zz": (2, 2), "xy": (0, 1), "xz": (0, 2), "yz": (1, 2)}
 
 
+def _normal_path(rates, strain, rate, steps, free, held=None):
+    """Segment of normal strain rates ``rates`` x sign(strain) |rate| (1/s), lasting until the
+    loaded measure reaches ``strain``; ``free`` components solved for zero (or ``held``) stress."""
+    seg = {"L": np.diag(rates) * np.sign(strain) * abs(rate), "duration": abs(strain / rate), "steps": steps,
+           "stress_free": list(free)}
+    if held:
+        seg["held_stress"] = held
+    return seg
+
+
 def uniaxial(rate, strain, steps, axis="xx"):
     """Segment: uniaxial stress along ``axis`` to total strain ``strain`` at |rate| (1/s)."""
     a = AXES[axis][0]
-    L = np.zeros((3, 3))
-    L[a, a] = np.sign(strain) * abs(rate)
-    free = [k for k in ("xx", "yy", "zz") if k != axis]
-    return {"L": L, "duration": abs(strain / rate), "steps": steps, "stress_free": free}
+    return _normal_path(np.eye(3)[a], strain, rate, steps, [k for k in ("xx", "yy", "zz") if k != axis])
 
 
 def confined(rate, strain, steps, lateral):
     """Segment: compression along xx to total strain ``strain`` at |rate| (1/s) with yy and zz
     held at the stress ``lateral`` (Pa; negative: confining pressure), a triaxial test."""
-    L = np.zeros((3, 3))
-    L[0, 0] = np.sign(strain) * abs(rate)
-    return {"L": L, "duration": abs(strain / rate), "steps": steps, "stress_free": ["yy", "zz"],
-            "held_stress": {"yy": lateral, "zz": lateral}}
+    return _normal_path([1.0, 0.0, 0.0], strain, rate, steps, ["yy", "zz"], {"yy": lateral, "zz": lateral})
 
 
 def biaxial(rate, strain, steps):
     """Segment: equal strain rates along xx and yy to ``strain``, zz stress-free (plane stress)."""
-    L = np.diag([1.0, 1.0, 0.0]) * np.sign(strain) * abs(rate)
-    return {"L": L, "duration": abs(strain / rate), "steps": steps, "stress_free": ["zz"]}
+    return _normal_path([1.0, 1.0, 0.0], strain, rate, steps, ["zz"])
 
 
 def hydrostatic(rate, volumetric_strain, steps):
     """Segment: equal normal strain rates, trace(eps) reaching ``volumetric_strain``."""
-    L = np.eye(3) * np.sign(volumetric_strain) * abs(rate) / 3.0
-    return {"L": L, "duration": abs(volumetric_strain / rate), "steps": steps, "stress_free": []}
+    return _normal_path(np.full(3, 1.0 / 3.0), volumetric_strain, rate, steps, [])
 
 
 def segments_from_config(path):
