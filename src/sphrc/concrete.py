@@ -8,7 +8,8 @@ Plasticity acts on the effective (undamaged) stress sigma_eff (model-assumptions
 (h' / f'c: ``cap_height_factor``, 2.5 as printed; c: ``cap_strain_scale``, 1 as printed),
 both associative. Tension belongs to the damage cut-off below, so DP acts on compression-side
 states (trial I1 < 0); otherwise it would cap the effective stress of an open crack and spoil
-the fracture energy. The returns are a radial return on DP with dlambda = f_trial / (3G + K alpha^2), a purely volumetric return on the cap (the scalar
+the fracture energy. The returns are a radial return on DP with
+dlambda = f_trial / (3G + K alpha^2), a purely volumetric return on the cap (the scalar
 consistency equation solved by safeguarded Newton, its slope being eq. (11)'s hardening
 term), and at their corner the cap's I1 with q on DP. Strengths scale with CDIF (k, h') and
 TDIF (f_t) at the particle's effective strain rate.
