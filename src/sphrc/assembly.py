@@ -43,11 +43,6 @@ class Assembly:
     solver: dict  # the case's validated solver section
     gravity: np.ndarray  # (3,) m/s^2
 
-    @property
-    def plane_offsets(self):
-        """Symmetry-plane coordinates with NaN as 0, the form the kernels take."""
-        return np.nan_to_num(self.planes)
-
 
 def gradient_weights(particles, nl, h, planes, correction):
     """Per-pair gradient weights G_ij, their sums per particle, the reverse weights G_ji and

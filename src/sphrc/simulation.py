@@ -54,7 +54,7 @@ class Simulation:
         self.members, self.rigid, self.h = model.members, model.rigid, model.h
         self.recorder = Recorder(model)
         self.history = self.recorder.history
-        self._planes = model.plane_offsets
+        self._planes = model.pairs.planes  # the plane coordinates with NaN as 0, as the kernels take them
         n, pairs = model.particles.n, model.nl.pairs
         self._hg_scale = np.ones(n)  # hourglass stiffness factors (tlsph._damage_scale)
         self._pair_c_hg = np.empty(pairs)  # hourglass and viscous coefficients per pair
