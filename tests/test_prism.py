@@ -59,3 +59,12 @@ def test_one_crack_dissipates_the_fracture_energy_and_then_carries_nothing(dx, w
     # one crack: the fully cracked particles lie within 3 layers
     layers = np.unique(np.round(p.X[cracked, 0] / dx))
     assert np.ptp(layers) <= 2
+    # the crack opening h d kappa (the figures' crack width): once the crack carries no stress,
+    # the prism's whole elongation is the opening of its one crack. Largest within 5 % (measured
+    # -1.6 / -1.9 %), the mean over the fully cracked particles within 20 % (measured -15 %: the
+    # particles at the prism's faces open less); the open-crack share is their volume share
+    opening = sim.recorder.crack_opening()[:, 0]
+    elongation = 3e-4
+    assert_allclose(opening.max(), elongation, rtol=0.05)
+    assert_allclose(opening[cracked].mean(), elongation, rtol=0.20)
+    assert sim.recorder.open_crack_fraction() == pytest.approx(float(p.vol[cracked].sum() / p.vol.sum()))

@@ -178,12 +178,14 @@ def test_face_view_mirrors_the_quarter_model():
                       "displacement": (("particle", "component"), np.zeros((n, 3))),
                       "material_index": ("particle", np.zeros(n, int)),
                       "damage": (("particle", "crack"), damage),
+                      "crack_opening": (("particle", "crack"), 1e-4 * damage),
                       "volumetric_plastic_strain": ("particle", -X[:, 1] * 1e-3)}, attrs={"model": "quarter"})
     g = face_view(run)
     assert g["x"].shape == (3, 8)
     assert_allclose(g["x"][0], [-3.5, -2.5, -1.5, -0.5, 0.5, 1.5, 2.5, 3.5])
     assert_allclose(g["damage"][0, [3, 4]], 0.7)
     assert g["damage"].sum() == pytest.approx(1.4)
+    assert_allclose(g["crack_opening"], 1e-4 * g["damage"])
     assert_allclose(g["compaction"], 1.5e-3)  # the largest through the width
 
 

@@ -22,6 +22,8 @@ SCALARS = {
     "plastic_work": ("J", "plastic work of all particles"),
     "damage_dissipation": ("J", "energy dissipated by tensile damage"),
     "max_damage": ("1", "largest damage of any particle along any crack normal"),
+    "max_crack_opening": ("m", "largest crack opening reached, crack band x crack strain"),
+    "open_crack_fraction": ("1", "volume share of the concrete with a stress-free crack (damage 1)"),
     "max_equivalent_plastic_strain": ("1", "largest equivalent plastic strain (steel)"),
     "min_volumetric_plastic_strain": ("1", "most negative volumetric plastic strain (compaction)"),
     "max_bar_strain": ("1", "largest axial strain of any reinforcement element"),

@@ -10,7 +10,7 @@ import numpy as np
 from . import tlsph
 from .history import History
 from .reinforcement import B_SLIP, B_TAU, E_EQPS, E_FAILED, E_SIGMA
-from .state import S_DAMAGE, S_EQPS, S_EVP, S_FAILED, S_RATE, S_WD, S_WP
+from .state import CONCRETE, P_HBAND, S_DAMAGE, S_EQPS, S_EVP, S_FAILED, S_KAPPA, S_RATE, S_WD, S_WP
 
 
 class Recorder:
@@ -22,6 +22,26 @@ class Recorder:
         self.probe_index = np.array([int(np.argmin(np.linalg.norm(X - np.array(pt), axis=1)))
                                      for pt in model.probes.values()], dtype=np.int64)
         self.history = History(list(model.probes), [r.name for r in model.rigid])
+        mats, p = model.materials, model.particles
+        self.concrete = (mats.model[p.material] == CONCRETE) & model.active
+        self.band = np.where(self.concrete, mats.params[p.material, P_HBAND], 0.0)  # crack band h, m
+
+    def crack_opening(self):
+        """(N, 3) largest crack opening reached along each crack normal, w_a = h d_a kappa_a:
+        the crack band h times the crack strain d_a kappa_a (the strain beyond the softened
+        elastic part (1 - d_a) kappa_a); w_a reaches w_u = 2 G_f / f_t exactly when d_a = 1,
+        when the crack carries no stress."""
+        st = self.model.particles.state
+        return self.band[:, None] * st[:, S_DAMAGE:S_DAMAGE + 3] * st[:, S_KAPPA:S_KAPPA + 3]
+
+    def open_crack_fraction(self):
+        """Volume share of the concrete with a stress-free crack (d_a = 1 along some normal)."""
+        p = self.model.particles
+        vol = p.vol[self.concrete]
+        if vol.size == 0:
+            return 0.0
+        free = p.state[self.concrete, S_DAMAGE:S_DAMAGE + 3].max(axis=1) >= 1.0
+        return float(vol[free].sum() / vol.sum())
 
     def record(self, time, energies, step, dt, wall_force, wall_impulse):
         """Append one sample: ``energies`` (Simulation.energies) and the measures below."""
@@ -36,6 +56,8 @@ class Recorder:
         scal.update(plastic_work=float(st[:, S_WP] @ p.vol) + (bars.plastic_work() if bars else 0.0),
                     damage_dissipation=float(st[:, S_WD] @ p.vol),
                     max_damage=float(st[:, S_DAMAGE:S_DAMAGE + 3].max()),
+                    max_crack_opening=float(self.crack_opening().max()),
+                    open_crack_fraction=self.open_crack_fraction(),
                     max_equivalent_plastic_strain=float(max(st[:, S_EQPS].max(),
                                                             bars.elem_state[:, E_EQPS].max() if bars else 0.0)),
                     min_volumetric_plastic_strain=float(st[:, S_EVP].min()),
@@ -69,6 +91,8 @@ class Recorder:
             "von_mises_stress": _field("particle", von_mises, "Pa", "von Mises equivalent stress"),
             "damage": _field(("particle", "crack"), st[:, S_DAMAGE:S_DAMAGE + 3], "1",
                              "damage along the three crack normals"),
+            "crack_opening": _field(("particle", "crack"), self.crack_opening(), "m",
+                                    "largest crack opening reached along each crack normal, h d kappa"),
             "equivalent_plastic_strain": _field("particle", eqps, "1", "equivalent plastic strain (steel)"),
             "volumetric_plastic_strain": _field("particle", st[:, S_EVP], "1", "volumetric plastic strain"),
             "strain_rate": _field("particle", st[:, S_RATE], "s-1", "effective strain rate in the last step"),

@@ -185,43 +185,57 @@ def _share(run, f):
 
 def face_view(run):
     """The final state of the concrete as (x, z) grids on the lattice columns: deformed
-    coordinates and crack damage (largest over the three crack normals) of the side face
-    y = max, the face a photograph of the test shows, and the largest compaction -eps_v^p
-    through the width (crushing under the striker starts at the mid-plane). Mirrored about
-    mid-span (x = 0) unless the run modelled the whole beam. ``run`` is one run's output."""
+    coordinates, crack damage and the largest crack opening reached (largest over the three
+    crack normals; files without ``crack_opening`` give NaN) of the side face y = max, the
+    face a photograph of the test shows, and the largest compaction -eps_v^p through the width
+    (crushing under the striker starts at the mid-plane). Mirrored about mid-span (x = 0)
+    unless the run modelled the whole beam. ``run`` is one run's output."""
     concrete = run.material_index.values == 0
     X = run.reference_position.values[concrete]
     x = X + run.displacement.values[concrete]
+    opening = (run.crack_opening.values[concrete].max(axis=1) if "crack_opening" in run
+               else np.full(len(X), np.nan))
     df = pd.DataFrame({"X": np.round(X[:, 0], 9), "Z": np.round(X[:, 2], 9), "x": x[:, 0], "z": x[:, 2],
-                       "damage": run.damage.values[concrete].max(axis=1),
+                       "damage": run.damage.values[concrete].max(axis=1), "crack_opening": opening,
                        "compaction": -run.volumetric_plastic_strain.values[concrete]})
     face = df[np.isclose(X[:, 1], X[:, 1].max())]
-    grids = {k: face.pivot(index="Z", columns="X", values=k).values for k in ("x", "z", "damage")}
+    grids = {k: face.pivot(index="Z", columns="X", values=k).values for k in ("x", "z", "damage", "crack_opening")}
     grids["compaction"] = df.pivot_table(index="Z", columns="X", values="compaction", aggfunc="max").values
     if run.attrs.get("model", "quarter") != "full":
         grids = {k: np.concatenate([(-g if k == "x" else g)[:, ::-1], g], axis=1) for k, g in grids.items()}
     return grids
 
 
+# crack-width classes of the side views, mm: below the first no crack is drawn
+CRACK_WIDTHS_MM = (0.01, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0)
+
+
 def plot_damage(run_files, png, pdf):
     """Side views of the final state, one row per run (whole span, deformation at true
-    scale): tensile crack damage (paper Fig. 3) and compaction, the crushing under the striker
-    (paper Fig. 5)."""
+    scale): the largest crack opening reached, h d kappa (paper Fig. 3 shows the cracks), in
+    width classes as a crack map would give them, and compaction, the crushing under the
+    striker (paper Fig. 5)."""
+    from matplotlib.colors import BoundaryNorm
+
     runs = [xr.open_dataset(f) for f in run_files]
+    widths = BoundaryNorm(CRACK_WIDTHS_MM, 256)
     with plt.rc_context(STYLE):
         fig, ax = plt.subplots(len(runs), 2, figsize=(13, 1.7 * len(runs) + 0.9), squeeze=False,
                                constrained_layout=True)
         for row, run in enumerate(runs):
             g = face_view(run)
+            g["crack_opening"] = np.where(g["crack_opening"] * 1e3 >= CRACK_WIDTHS_MM[0], g["crack_opening"] * 1e3,
+                                          np.nan)
             what = (f"{run.attrs['specimen']}, H = {float(run.attrs['drop_height_m']):g} m, "
                     f"t = {float(run.time[-1]) * 1e3:.0f} ms")
-            for col, (var, cmap, vmax, title) in enumerate([
-                    ("damage", "inferno_r", 1.0, "crack damage, side face"),
-                    ("compaction", "viridis_r", max(float(np.nanmax(g["compaction"])), 1e-6),
+            for col, (var, cmap, norm, title) in enumerate([
+                    ("crack_opening", "inferno_r", widths, "largest crack opening reached (mm), side face"),
+                    ("compaction", "viridis_r", plt.Normalize(0, max(float(np.nanmax(g["compaction"])), 1e-6)),
                      "compaction -eps_v^p, max through width")]):
                 a = ax[row, col]
-                mesh = a.pcolormesh(g["x"] * 1e3, g["z"] * 1e3, g[var], cmap=cmap, vmin=0, vmax=vmax,
-                                    shading="nearest")
+                a.pcolormesh(g["x"] * 1e3, g["z"] * 1e3, np.ones_like(g["x"]), cmap="Greys", vmin=0, vmax=8,
+                             shading="nearest")  # the uncracked concrete, light grey
+                mesh = a.pcolormesh(g["x"] * 1e3, g["z"] * 1e3, g[var], cmap=cmap, norm=norm, shading="nearest")
                 fig.colorbar(mesh, ax=a, shrink=0.9, pad=0.01)
                 a.set(aspect="equal", ylabel="z (mm)", title=f"{what}: {title}")
                 a.grid(False)
