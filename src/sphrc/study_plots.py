@@ -229,15 +229,16 @@ def plot_damage(run_files, png, pdf):
             what = (f"{run.attrs['specimen']}, H = {float(run.attrs['drop_height_m']):g} m, "
                     f"t = {float(run.time[-1]) * 1e3:.0f} ms")
             for col, (var, cmap, norm, title) in enumerate([
-                    ("crack_opening", "inferno_r", widths, "largest crack opening reached (mm), side face"),
+                    ("crack_opening", "inferno_r", widths, "crack opening reached, side face (mm)"),
                     ("compaction", "viridis_r", plt.Normalize(0, max(float(np.nanmax(g["compaction"])), 1e-6)),
-                     "compaction -eps_v^p, max through width")]):
+                     "compaction -eps_v^p through width")]):
                 a = ax[row, col]
                 a.pcolormesh(g["x"] * 1e3, g["z"] * 1e3, np.ones_like(g["x"]), cmap="Greys", vmin=0, vmax=8,
                              shading="nearest")  # the uncracked concrete, light grey
                 mesh = a.pcolormesh(g["x"] * 1e3, g["z"] * 1e3, g[var], cmap=cmap, norm=norm, shading="nearest")
                 fig.colorbar(mesh, ax=a, shrink=0.9, pad=0.01)
                 a.set(aspect="equal", ylabel="z (mm)", title=f"{what}: {title}")
+                a.title.set_fontsize(8)
                 a.grid(False)
                 if row == len(runs) - 1:
                     a.set_xlabel("x from mid-span (mm)")
