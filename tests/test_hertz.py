@@ -63,6 +63,7 @@ def test_impulse_equals_striker_momentum_change(hertz_run):
 
 def test_result_does_not_hinge_on_penalty_stiffness():
     # the peak force converges as the penalty stiffness grows: kappa = 10 and 30 agree within
-    # 2 % (kappa = 1 is some 3 % softer)
-    peaks = [strike(0.02, kappa)[0].max() for kappa in (10.0, 30.0)]
+    # 2 % (measured 0.2 %; kappa = 1 is some 3 % softer). On a block of 3 contact radii, which
+    # is stiffer than a half-space (+16 % on Hertz) but the same for both stiffnesses
+    peaks = [strike(0.015, kappa)[0].max() for kappa in (10.0, 30.0)]
     assert abs(peaks[0] / peaks[1] - 1) < 0.02

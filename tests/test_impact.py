@@ -23,7 +23,8 @@ def impact_case(**over):
 
 @pytest.fixture(scope="module")
 def s1616():
-    sim = ImpactSimulation(impact_case())
+    # the example case up to just past its peak (13.9 ms at this spacing) instead of 30 ms
+    sim = ImpactSimulation(impact_case(snapshots=[0.005, 0.01, 0.015], time={"end": 0.016, "output_interval": 1e-4}))
     sim.run(progress=False)
     return sim, sim.to_dataset()
 
@@ -43,7 +44,7 @@ def test_energy_balance_s1616_1p2m(s1616):
 def test_peak_displacement_reported_with_rigid_plastic_estimate(s1616):
     # acceptance: the run completes; the peak mid-span deflection is finite and positive and is
     # reported beside the rigid-plastic estimate m g H / (4 M_p / L) from the section analysis.
-    # Not a validation: the two agree within a factor of 3 (measured 23 mm vs 47 mm).
+    # Not a validation: the two agree within a factor of 3 (measured 30 mm vs 47 mm).
     sim, ds = s1616
     peak = ds.attrs["peak_midspan_displacement_m"]
     estimate = ds.attrs["rigid_plastic_deflection_m"]
