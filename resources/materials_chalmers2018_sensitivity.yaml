@@ -17,6 +17,17 @@ materials:
     yield_strength: 513000000.0
     hardening_modulus: 1064000000.0
     fracture_strain: 0.106
+  bar6_curve:
+    model: steel
+    density: 7850.0
+    youngs_modulus: 196000000000.0
+    poisson_ratio: 0.3
+    yield_strength: 513000000.0
+    hardening_modulus: 1064000000.0
+    fracture_strain: 0.106
+    hardening_curve:
+      plastic_strain: [0.0, 0.0016, 0.0036, 0.0128, 0.0272, 0.048, 0.075, 0.11]
+      stress: [420.0e6, 500.0e6, 520.0e6, 560.0e6, 590.0e6, 610.0e6, 620.0e6, 623.0e6]
   concrete_ft_split:
     model: concrete
     density: 2384.0
@@ -92,3 +103,7 @@ provenance:
   bond_laws.fib2010_other_bond: 'sensitivity variant: fib Model Code 2010, 6.1.1, Table 6.1-1,
     pull-out failure, all other bond conditions (tau_max = 1.25 sqrt(f_ck), s1 = 1.8 mm, s2 =
     3.6 mm, alpha = 0.4, tau_f = 0.4 tau_max); s3 as the base case'
+  bar6_curve.hardening_curve: 'sensitivity variant: the thesis'' LS-DYNA input curve of the bars
+    (true stress-strain, p234; resources/experiments/chalmers-2018/README.md): plastic strain
+    0 / 0.0016 / 0.0036 / 0.0128 / 0.0272 / 0.048 / 0.075 / 0.11 at 420 / 500 / 520 / 560 / 590 /
+    610 / 620 / 623 MPa, used as the flow stress in place of the linear hardening from f_0.2'

@@ -275,6 +275,55 @@ def test_steel_hardening_slope_and_fracture():
     assert s[-1] == 0.0 and ep[-1] > 0.05
 
 
+# the Chalmers bars' flow-stress curve (resources/materials_chalmers2018.yaml, the thesis' p. 234)
+CURVE = {"plastic_strain": [0.0, 0.0016, 0.0036, 0.0128, 0.0272, 0.048, 0.075, 0.11],
+         "stress": [420e6, 500e6, 520e6, 560e6, 590e6, 610e6, 620e6, 623e6]}
+
+
+def test_steel_follows_its_flow_stress_curve():
+    # reference: the configured piecewise-linear curve. In uniaxial stress a von Mises point
+    # carries sigma_y(eps_p) at every plastic step (1e-9 relative: the return is exact on each
+    # segment), and a bar element the same at its own plastic strain; both stay at the last
+    # point's stress beyond it
+    from sphrc.materials import MaterialTable
+    from sphrc.reinforcement import E_EQPS, E_LENGTH, E_SIGMA, _truss_forces
+
+    mat = check_material({**STEEL_D16, "fracture_strain": 0.2, "rate_effects": {"yield": False}, "hardening_curve": CURVE})
+    expected = lambda ep: np.interp(ep, CURVE["plastic_strain"], CURVE["stress"])  # noqa: E731
+    ds = drive(mat, [uniaxial(1e-5, 0.14, 1400)])
+    s, ep = ds.stress.values[:, 0, 0], ds.equivalent_plastic_strain.values
+    plastic = ep > 0
+    assert plastic.sum() > 1000 and ep[-1] > 0.11
+    assert_allclose(s[plastic], expected(ep[plastic]), rtol=1e-9)
+    # one bar element, the same curve, stretched at constant speed
+    params = MaterialTable.build([mat], np.zeros(2, dtype=np.int64), 0.01).params
+    x = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]])
+    v = np.array([[0.0, 0.0, 0.0], [1e-4, 0.0, 0.0]])
+    state = np.zeros((1, 7))
+    state[0, E_LENGTH] = 1.0
+    one = np.zeros(1, dtype=np.int64)
+    stress, strain = [], []
+    for _ in range(1400):
+        x[1, 0] += 1e-4
+        _truss_forces(x, v, one, one + 1, one, np.full(3, np.nan), np.ones(1), np.ones(1), one, params, state,
+                      1.0, np.zeros((2, 3)), np.zeros(2))
+        stress.append(state[0, E_SIGMA])
+        strain.append(state[0, E_EQPS])
+    stress, strain = np.array(stress), np.array(strain)
+    assert strain[-1] > 0.11
+    assert_allclose(stress[strain > 0], expected(strain[strain > 0]), rtol=1e-9)
+
+
+@pytest.mark.parametrize("curve,key", [
+    ({"plastic_strain": [0.0, 0.01], "stress": [4e8]}, "one stress per plastic strain"),
+    ({"plastic_strain": [0.001, 0.01], "stress": [4e8, 5e8]}, "must start at 0"),
+    ({"plastic_strain": [0.0, 0.01, 0.01], "stress": [4e8, 5e8, 6e8]}, "must increase"),
+    ({"plastic_strain": [0.0, 0.01], "stress": [5e8, 4e8]}, "must not fall")])
+def test_a_bad_flow_stress_curve_is_refused(curve, key):
+    with pytest.raises(ConfigError, match=key):
+        check_material({**STEEL_D16, "hardening_curve": curve}, where="materials.bar")
+
+
 def test_rigid_rotation_changes_no_invariant():
     # objectivity: a pure spin rotates the stress, sigma(t) = R sigma0 R^T with R = exp(W t),
     # and leaves its invariants unchanged (Hughes-Winget rotation: exact to round-off; the

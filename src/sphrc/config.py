@@ -133,7 +133,7 @@ MATERIAL_KEYS = {
     "elastic": {"required": ["density", "youngs_modulus", "poisson_ratio"], "defaults": {}},
     "steel": {"required": ["density", "youngs_modulus", "poisson_ratio", "yield_strength",
                            "hardening_modulus", "fracture_strain"],
-              "defaults": {"rate_effects": {"yield": True}}},
+              "defaults": {"rate_effects": {"yield": True}}, "optional": ["hardening_curve"]},
     "concrete": {"required": ["compressive_strength"],
                  "defaults": {"density": 2400.0, "poisson_ratio": 0.2, "fracture_energy": 120.0,
                               "dp_calibration": "biaxial", "biaxial_strength_ratio": 1.16,
@@ -179,6 +179,8 @@ def check_material(mat, where="material", spacing=None):
                                   f"model '{mat['model']}'; allowed: {sorted(value)}")
         else:
             mat.setdefault(key, value)
+    if mat.get("hardening_curve") is not None:
+        _check_curve(mat["hardening_curve"], f"{where}.hardening_curve")
     if mat["model"] == "concrete":
         concrete_defaults(mat)
         fc, ft = mat["compressive_strength"], mat["tensile_strength"]
@@ -193,6 +195,21 @@ def check_material(mat, where="material", spacing=None):
                     f"{where}.fracture_energy = {mat['fracture_energy']}: the crack band (one "
                     f"spacing) must be below 2 G_f E / f_t^2 = {limit:.4g} m (else snap-back)")
     return mat
+
+
+def _check_curve(curve, where):
+    """A flow-stress curve: as many stresses as strains, from plastic strain 0, strains
+    increasing, stresses not falling."""
+    ep, sy = curve["plastic_strain"], curve["stress"]
+    if len(ep) != len(sy):
+        raise ConfigError(f"config key '{where}' has {len(ep)} plastic strains and {len(sy)} stresses: "
+                          "give one stress per plastic strain")
+    if ep[0] != 0:
+        raise ConfigError(f"config key '{where}.plastic_strain' = {ep} is not allowed: it must start at 0")
+    if any(b <= a for a, b in zip(ep, ep[1:])):
+        raise ConfigError(f"config key '{where}.plastic_strain' = {ep} is not allowed: it must increase")
+    if any(b < a for a, b in zip(sy, sy[1:])):
+        raise ConfigError(f"config key '{where}.stress' = {sy} is not allowed: it must not fall (no softening)")
 
 
 def _check_case(case):

@@ -20,9 +20,9 @@ from .jit import kernel
 from .concrete import _concrete_update
 from .config import ConfigError
 from .linalg3 import _hughes_winget, _rotate, _sym_eigvals
-from .state import (CONCRETE, MODEL_CODES, NPARAM, P_ALPHA, P_CAPSCALE, P_CRATE, P_E,
+from .state import (CONCRETE, MODEL_CODES, NPARAM, P_ALPHA, P_CAPSCALE, P_CRATE, P_CURVE_EP, P_CURVE_S, P_E,
                     P_EPS_F, P_FC, P_FT, P_FY, P_G, P_GF, P_H, P_HBAND, P_HCAP, P_K, P_KDP,
-                    P_LAM, P_NU, P_RHO, P_SHEAR, P_SHEARMODE, P_SRATE, P_TRATE, S_RATE, S_SEFF, STEEL)
+                    P_LAM, P_NCURVE, P_NU, P_RHO, P_SHEAR, P_SHEARMODE, P_SRATE, P_TRATE, S_RATE, S_SEFF, STEEL)
 from .steel import _steel_update
 
 
@@ -61,7 +61,14 @@ def parameter_row(mat, spacing):
     row[P_K] = E / (3 * (1 - 2 * nu))
     if mat["model"] == "steel":
         row[P_FY] = mat["yield_strength"]
-        row[P_H] = mat["hardening_modulus"]
+        curve = mat.get("hardening_curve")
+        if curve is None:  # linear hardening: one point (0, f_y) and the slope H
+            row[P_NCURVE], row[P_CURVE_EP], row[P_CURVE_S], row[P_H] = 1, 0.0, mat["yield_strength"], mat["hardening_modulus"]
+        else:  # constant beyond the curve's last point
+            n = len(curve["stress"])
+            row[P_NCURVE], row[P_H] = n, 0.0
+            row[P_CURVE_EP:P_CURVE_EP + n] = curve["plastic_strain"]
+            row[P_CURVE_S:P_CURVE_S + n] = curve["stress"]
         row[P_EPS_F] = mat["fracture_strain"]
         row[P_SRATE] = float(mat["rate_effects"]["yield"])
     elif mat["model"] == "concrete":

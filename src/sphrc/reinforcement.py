@@ -27,7 +27,8 @@ from .jit import kernel
 from .bond import BP_KPERP, _bond_tau, bond_parameters
 from .dif import _sdif
 from .neighbours import _reflect, _sign
-from .state import P_E, P_EPS_F, P_FY, P_H, P_SRATE
+from .state import P_E, P_EPS_F, P_FY, P_SRATE
+from .steel import _flow_stress, _plastic_increment
 
 # element state columns
 E_EPSP, E_EQPS, E_FAILED, E_SIGMA, E_LENGTH, E_WP, E_RATE = range(7)
@@ -205,9 +206,8 @@ def _truss_forces(x, v, elem_a, elem_b, elem_mirror, planes, area, L0, elem_mate
                 eps = ln / L0[e] - 1.0
                 sdif = _sdif(rate, prm[P_FY]) if prm[P_SRATE] > 0 else 1.0
                 sig = E * (eps - st[E_EPSP])
-                sy = prm[P_FY] * sdif + prm[P_H] * st[E_EQPS]
-                if abs(sig) > sy:
-                    dg = (abs(sig) - sy) / (E + prm[P_H])
+                if abs(sig) > _flow_stress(prm, st[E_EQPS], sdif):
+                    dg = _plastic_increment(prm, st[E_EQPS], abs(sig), E, sdif)
                     sgn = 1.0 if sig > 0.0 else -1.0
                     st[E_EPSP] += sgn * dg
                     st[E_EQPS] += dg

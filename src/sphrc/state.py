@@ -12,6 +12,8 @@ sources (see __init__.py), so an edit here recompiles them.
 ELASTIC, STEEL, CONCRETE = 0, 1, 2
 MODEL_CODES = {"elastic": ELASTIC, "steel": STEEL, "concrete": CONCRETE}
 
+CURVE_POINTS = 12  # largest number of points of a steel's flow-stress curve
+
 # parameter columns: the common ones, then each model's own (the models share those columns)
 PARAMETERS_COMMON = (
     ("P_E", 1, "Young's modulus, Pa"), ("P_NU", 1, "Poisson ratio"), ("P_RHO", 1, "density, kg/m^3"),
@@ -20,6 +22,9 @@ PARAMETERS_COMMON = (
 PARAMETERS_STEEL = (
     ("P_FY", 1, "yield strength, Pa"), ("P_H", 1, "hardening modulus, Pa"),
     ("P_EPS_F", 1, "fracture strain"), ("P_SRATE", 1, "1: strain-rate effect on the yield strength"),
+    ("P_NCURVE", 1, "points of the flow-stress curve (1: f_y, then the slope P_H)"),
+    ("P_CURVE_EP", CURVE_POINTS, "equivalent plastic strain of each curve point"),
+    ("P_CURVE_S", CURVE_POINTS, "flow stress of each curve point, Pa"),
 )
 PARAMETERS_CONCRETE = (
     ("P_FC", 1, "compressive strength f'c, Pa"), ("P_FT", 1, "tensile strength f_t, Pa"),

@@ -65,7 +65,15 @@ properties:
       hardening_modulus:
         type: number
         minimum: 0
-        description: "Steel: linear isotropic hardening modulus H (d sigma_y / d eps_p), Pa."
+        description: "Steel: linear isotropic hardening modulus H (d sigma_y / d eps_p), Pa; with hardening_curve only the section analysis uses it."
+      hardening_curve:
+        type: object
+        additionalProperties: false
+        required: [plastic_strain, stress]
+        description: "Steel, optional: the flow stress as a piecewise-linear curve of the equivalent plastic strain, in place of f_y + H eps_p in the plasticity of the bars and steel particles; constant beyond its last point; the strain-rate effect raises it by (SDIF - 1) f_y, as it does f_y. Up to 12 points."
+        properties:
+          plastic_strain: {type: array, minItems: 1, maxItems: 12, items: {type: number, minimum: 0}, description: "Equivalent plastic strains, starting at 0, increasing."}
+          stress: {type: array, minItems: 1, maxItems: 12, items: {type: number, exclusiveMinimum: 0}, description: "Flow stress at each plastic strain, Pa, non-decreasing."}
       fracture_strain:
         type: number
         exclusiveMinimum: 0
