@@ -23,6 +23,6 @@ rule all:
         f"{RESULTS}/report/summary.csv",
         f"{RESULTS}/report/summary.md",
         f"{RESULTS}/report/comparison.md",
-        expand(f"{RESULTS}/figures/verification/{{case}}.png", case=list(VERIFICATION["cases"])),
+        expand(f"{RESULTS}/figures/verification/{{case}}.png", case=list(VERIFICATION_CASES)),
         f"{RESULTS}/figures/materials.png",
     default_target: True

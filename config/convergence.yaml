@@ -10,4 +10,4 @@ study:
   residual_window: 0.01
 results_dir: results/convergence
 verification:
-  cases: {}
+  enabled: false

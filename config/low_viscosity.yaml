@@ -10,4 +10,4 @@ study:
     artificial_viscosity: {alpha: 0.2, beta: 0.4}
 results_dir: results/low_viscosity
 verification:
-  cases: {}
+  enabled: false

@@ -21,4 +21,4 @@ experiments:
   measurements: resources/experiments/chalmers-2018/measurements.csv
   histories: resources/experiments/chalmers-2018/dic_histories.csv
 verification:
-  cases: {}
+  enabled: false

@@ -20,7 +20,7 @@ experiments:
   histories: resources/experiments/chalmers-2018/dic_histories.csv
   published_models: resources/experiments/chalmers-2018/published_models.csv
 verification:
-  cases: {}
+  enabled: false
 design_chart:
   mass_range: [0.25, 4.0]
   speed_range: [2.0, 12.0]

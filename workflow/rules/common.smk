@@ -16,6 +16,7 @@ EXPERIMENTS = {key: config["experiments"].get(key, f"resources/experiments/{key}
                for key in ("measurements", "histories")}
 PARTICLES = f"{RESULTS}/specimens/{{specimen}}/dx{{dx}}.nc"  # a specimen's particles at one spacing
 VERIFICATION = config["verification"]
+VERIFICATION_CASES = VERIFICATION["cases"] if VERIFICATION["enabled"] else {}
 VERIFICATION_SPACING = {label(dx, "mm"): dx for dx in VERIFICATION["spacings"]}
 
 if config.get("sensitivity_base") and config["sensitivity_base"] not in SPECIMENS:

@@ -6,7 +6,7 @@ rule prepare_case:
     message:
         "Verification case {wildcards.case} at dx = {wildcards.dx}"
     input:
-        case=lambda w: VERIFICATION["cases"][w.case],
+        case=lambda w: VERIFICATION_CASES[w.case],
     output:
         f"{RESULTS}/verification/cases/{{case}}/dx{{dx}}.yaml",
     params:
@@ -49,7 +49,7 @@ rule plot_case:
     message:
         "Figures of verification case {wildcards.case}"
     input:
-        case=lambda w: VERIFICATION["cases"][w.case],
+        case=lambda w: VERIFICATION_CASES[w.case],
         runs=verification_runs,
     output:
         png=report(f"{RESULTS}/figures/verification/{{case}}.png", caption="../report/case.rst", category="Verification"),

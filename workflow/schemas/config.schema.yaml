@@ -122,6 +122,10 @@ properties:
     description: Verification cases against analytic answers, run beside the study.
     additionalProperties: false
     properties:
+      enabled:
+        type: boolean
+        default: true
+        description: "false: no verification cases in this study. A second config file cannot remove the default's cases with 'cases: {}' (mappings are merged key by key), so the study configs switch them off here."
       cases:
         type: object
         default: {}
