@@ -35,7 +35,7 @@ provenance:
   concrete.poisson_ratio: "ASSUMED: 0.2 (Eurocode 2 3.1.3(4))"
   concrete.fracture_energy: "thesis Table 8.1 p100 [82]: G_F = 137.1 N/m (wedge splitting)"
   bar6.youngs_modulus, yield_strength: "thesis Table 8.1 p100 [82], Tables A.2-A.5: mean of 7 bar tests, E_s = 196 GPa, f_0.2 = 513 MPa"
-  bar6.hardening_modulus: "derived: linear hardening from f_0.2 = 513 MPa at yield to f_u = 623 MPa at the ultimate strain 10.6 % (thesis Table 8.1): (623 - 513) MPa / (0.106 - 513 / 196000); the thesis' multi-linear curve (p234) is not yet expressible in the schema"
+  bar6.hardening_modulus: "derived: linear hardening from f_0.2 = 513 MPa at yield to f_u = 623 MPa at the ultimate strain 10.6 % (thesis Table 8.1): (623 - 513) MPa / (0.106 - 513 / 196000); the thesis' multi-linear curve (p234) is the sensitivity variant bar6_curve (hardening_curve) of resources/materials_chalmers2018_sensitivity.yaml; the validation keeps the linear law it was run with"
   bar6.fracture_strain: "thesis Table 8.1 p100 [82]: ultimate strain 10.6 %"
   bar6 density, poisson_ratio: "ASSUMED: 7850 kg/m3, 0.3 (steel)"
   bond: "fib Model Code 2010, 6.1.1, Table 6.1-1: pull-out failure, good bond conditions (tau_max = 2.5 sqrt(f_ck), s1 = 1 mm, s2 = 2 mm, alpha = 0.4, tau_f = 0.4 tau_max); s3 = clear rib spacing ASSUMED 4 mm for a 6 mm bar (not measured; the bars were 'not quite round', thesis p185)"

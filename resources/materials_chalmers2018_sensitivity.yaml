@@ -86,8 +86,7 @@ provenance:
     mean of 7 bar tests, E_s = 196 GPa, f_0.2 = 513 MPa'
   bar6.hardening_modulus: 'derived: linear hardening from f_0.2 = 513 MPa at yield
     to f_u = 623 MPa at the ultimate strain 10.6 % (thesis Table 8.1): (623 - 513)
-    MPa / (0.106 - 513 / 196000); the thesis'' multi-linear curve (p234) is not yet
-    expressible in the schema'
+    MPa / (0.106 - 513 / 196000); the thesis'' multi-linear curve (p234) is bar6_curve'
   bar6.fracture_strain: 'thesis Table 8.1 p100 [82]: ultimate strain 10.6 %'
   bar6 density, poisson_ratio: 'ASSUMED: 7850 kg/m3, 0.3 (steel)'
   bond: 'fib Model Code 2010, 6.1.1, Table 6.1-1: pull-out failure, good bond conditions
