@@ -37,6 +37,17 @@ def test_dry_run_lists_expected_jobs(workdir):
         "prepare_case": 2, "simulate_case": 2, "plot_case": 1, "plot_materials": 1, "all": 1}
 
 
+def test_a_study_config_can_switch_the_verification_cases_off(workdir):
+    # config/validation.yaml sets verification.enabled: false ('cases: {}' on top of the
+    # default's cases would be merged away): its dry run has the four series at three spacings
+    # and no verification job
+    out = snakemake("-n", "--cores", "2", "--configfile", "config/config.yaml", "config/validation.yaml", cwd=workdir)
+    assert out.returncode == 0, out.stderr
+    counts = job_counts(out.stdout + out.stderr)
+    assert counts["simulate_impact"] == 12
+    assert not {"prepare_case", "simulate_case", "plot_case"} & set(counts)
+
+
 @pytest.mark.parametrize("config, message", [
     ("study: {specimens: [S1616], drop_heights: [-0.3], spacings: [0.025]}",
      "'study.drop_heights.0' = -0.3 is not allowed: must be > 0"),
