@@ -421,41 +421,6 @@ def test_an_open_crack_keeps_the_retained_shear_stiffness(beta):
     assert_allclose(float(ds.damage_dissipation[-1]) + stored, work, rtol=0.01)
 
 
-@pytest.mark.parametrize("transfer,opened,closed", [
-    ("opening", 0.5, False), ("opening", 0.5, True), ("opening", 1.5, False), ("damage", 0.5, False)])
-def test_shear_across_a_crack_follows_its_opening(transfer, opened, closed):
-    # reference: a crack opened in uniaxial strain to ``opened`` x e_u (e_u = w_u / h, the
-    # strain of a stress-free crack), optionally closed again (eps_xx = -1e-5), then sheared in
-    # its plane at fixed normal strain. In uniaxial strain the crack's elastic normal strain is
-    # the total strain, so the shear stress must be psi 2 G eps_xy with, for ``opening``,
-    # psi = 1 - d max(eps_xx, 0) / e_u (Rots 1988, p = 1: 1 once closed, 0 once stress-free)
-    # and, for ``damage``, psi = sqrt(1 - d); to 1e-6 of 2 G eps_xy (round-off of the steps)
-    mat = concrete(rate_effects=NO_RATE, shear_transfer=transfer)
-    h = 0.02
-    e_u = 2 * mat["fracture_energy"] / (mat["tensile_strength"] * h)
-    strain = opened * e_u
-    pull = np.zeros((3, 3))
-    pull[0, 0] = 1e-5
-    path = [{"L": pull, "duration": strain / 1e-5, "steps": 2000, "stress_free": []}]
-    if closed:
-        path.append({"L": -pull, "duration": (strain + 1e-5) / 1e-5, "steps": 2000, "stress_free": []})
-    shear = np.zeros((3, 3))
-    shear[0, 1] = shear[1, 0] = 1e-5
-    path.append({"L": shear, "duration": 5.0, "steps": 500, "stress_free": []})
-    ds = drive(mat, path, spacing=h)
-    G = mat["youngs_modulus"] / (2 * (1 + mat["poisson_ratio"]))
-    d = float(ds.damage.values[-1, 0])
-    eps = ds.strain.values[-1]
-    assert 0 < d <= 1 and ds.damage.values[-1, 1:].max() == 0
-    assert (d == 1.0) == (opened > 1)
-    if transfer == "opening":
-        psi = 1 - min(1.0, d * max(eps[0, 0], 0.0) / e_u)
-    else:
-        psi = np.sqrt(1 - d)
-    assert_allclose(ds.stress.values[-1, 0, 1], psi * 2 * G * eps[0, 1], rtol=0, atol=1e-6 * 2 * G * eps[0, 1])
-    assert (psi == 1.0) == closed
-
-
 def test_material_point_examples_run_and_hold_their_confinement():
     # every example of examples/material_points validates and runs; the triaxial one holds
     # its lateral stresses at the configured -8.4 MPa at every step (to 1e-9 of the largest

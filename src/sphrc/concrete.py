@@ -37,7 +37,7 @@ from .jit import kernel
 from .dif import _cdif, _tdif
 from .linalg3 import _contract, _rotate, _sym_eig, _sym_eigvals
 from .state import (P_ALPHA, P_CAPSCALE, P_CRATE, P_E, P_FC, P_FT, P_G, P_GF, P_HBAND, P_HCAP,
-                    P_K, P_KDP, P_LAM, P_NU, P_SHEAR, P_SHEARMODE, P_TRATE, S_CRACKED, S_DAMAGE, S_DIF_C, S_DIF_T, S_EPSP,
+                    P_K, P_KDP, P_LAM, P_NU, P_SHEAR, P_TRATE, S_CRACKED, S_DAMAGE, S_DIF_C, S_DIF_T, S_EPSP,
                     S_EVP, S_FRAME, S_KAPPA, S_SEFF, S_WD, S_WP)
 
 
@@ -196,22 +196,16 @@ def _concrete_update(prm, st, sig, D, Q, rate, dt, out, work):
     e_u = max(2.0 * prm[P_GF] / (ft * prm[P_HBAND]), 1.0000001 * e_cr)
     phi_old = work[6, 1]
     phi = work[6, 2]
-    psi_old = work[4, 0]
-    psi = work[4, 1]
-    by_opening = prm[P_SHEARMODE] > 0.0
     for a in range(3):
         if eps[a] > st[S_KAPPA + a]:
             st[S_KAPPA + a] = eps[a]
         phi_old[a] = np.sqrt(1.0 - st[S_DAMAGE + a])
-        psi_old[a] = _shear_transfer(st[S_DAMAGE + a], eps[a], e_u) if by_opening else phi_old[a]
         st[S_DAMAGE + a] = max(_softening_damage(st[S_KAPPA + a], e_cr, e_u), st[S_DAMAGE + a])
         phi[a] = np.sqrt(1.0 - st[S_DAMAGE + a])
-        psi[a] = _shear_transfer(st[S_DAMAGE + a], eps[a], e_u) if by_opening else phi[a]
     # damage dissipation: the strain energy released at fixed strain, psi(d_old) - psi(d_new)
     beta = prm[P_SHEAR]
-    st[S_WD] += (_degraded_energy(loc, eps, phi_old, psi_old, lam, G, beta)
-                 - _degraded_energy(loc, eps, phi, psi, lam, G, beta))
-    _degrade(loc, eps, phi, psi, lam, G, beta)
+    st[S_WD] += _degraded_energy(loc, eps, phi_old, lam, G, beta) - _degraded_energy(loc, eps, phi, lam, G, beta)
+    _degrade(loc, eps, phi, lam, G, beta)
     _rotate(loc, frame.T, out)  # back to the global frame: frame^T loc frame (a view, no copy)
     # plastic work with the stress the material actually carries (the degraded one)
     st[S_WP] += _contract(out, deps_p)
@@ -224,33 +218,23 @@ def _g(e, phi):
 
 
 @kernel(inline="always")
-def _shear_transfer(d, e, e_u):
-    """Shear factor of one crack normal from its current opening (``shear_transfer: opening``):
-    1 - w / w_u with w = h d max(e, 0) and w_u = h e_u, i.e. 1 - d max(e, 0) / e_u: full shear
-    once the crack has closed, none once it is stress-free (Rots 1988 with p = 1, in the crack
-    width, so the same for any crack band)."""
-    return 1.0 - min(1.0, d * max(e, 0.0) / e_u)
-
-
-@kernel(inline="always")
-def _shear_factor(psi_a, psi_b, beta):
-    """Factor on the shear stress sigma_eff_ab of a cracked particle: psi_a psi_b (psi = phi,
-    or the opening's factor, see _shear_transfer), but at least the shear retention beta."""
-    return max(psi_a * psi_b, beta)
+def _shear_factor(phi_a, phi_b, beta):
+    """Factor on the shear stress sigma_eff_ab of a cracked particle: phi_a phi_b, but at least
+    the shear retention beta."""
+    return max(phi_a * phi_b, beta)
 
 
 @kernel()
-def _degrade(loc, eps, phi, psi, lam, G, beta):
+def _degrade(loc, eps, phi, lam, G, beta):
     """Stress of the symmetrically degraded stiffness in the crack frame, in place:
 
         sigma_aa = g_a' sum_b C_ab g_b,   g_a = phi_a e_a (open) or e_a (closed),
-        sigma_ab = max(psi_a psi_b, beta) sigma_eff_ab  (a != b),   C_aa = lam + 2G, C_ab = lam
+        sigma_ab = max(phi_a phi_b, beta) sigma_eff_ab  (a != b),   C_aa = lam + 2G, C_ab = lam
 
-    i.e. the normal part is d psi / d e with psi = _degraded_energy, continuous in e, so opening
-    and closing a crack at fixed damage does no net work. A fully open crack (phi_a = 0) carries
-    no normal stress, no lateral (Poisson) stress from its own opening and only the retained
-    shear beta sigma_eff_ab; a closed crack carries compression (and with psi from the opening,
-    shear)."""
+    i.e. sigma = d psi / d e with psi = _degraded_energy, continuous in e, so opening and closing
+    a crack at fixed damage does no net work. A fully open crack (phi_a = 0) carries no normal
+    stress, no lateral (Poisson) stress from its own opening and only the retained shear
+    beta sigma_eff_ab; a closed crack carries compression."""
     for a in range(3):
         s = 0.0
         for b in range(3):
@@ -259,12 +243,12 @@ def _degrade(loc, eps, phi, psi, lam, G, beta):
     for a in range(3):
         for b in range(3):
             if a != b:
-                loc[a, b] *= _shear_factor(psi[a], psi[b], beta)
+                loc[a, b] *= _shear_factor(phi[a], phi[b], beta)
 
 
 @kernel()
-def _degraded_energy(loc, eps, phi, psi, lam, G, beta):
-    """Strain energy density 1/2 g . C g + sum_(a != b) max(psi_a psi_b, beta) s_ab^2 / 4G (see
+def _degraded_energy(loc, eps, phi, lam, G, beta):
+    """Strain energy density 1/2 g . C g + sum_(a != b) max(phi_a phi_b, beta) s_ab^2 / 4G (see
     _degrade), with ``loc`` the effective stress in the crack frame."""
     w = 0.0
     for a in range(3):
@@ -273,5 +257,5 @@ def _degraded_energy(loc, eps, phi, psi, lam, G, beta):
             if a == b:
                 w += 0.5 * (lam + 2.0 * G) * ga * ga
             else:
-                w += 0.5 * lam * ga * _g(eps[b], phi[b]) + 0.5 * _shear_factor(psi[a], psi[b], beta) * loc[a, b] ** 2 / (2.0 * G)
+                w += 0.5 * lam * ga * _g(eps[b], phi[b]) + 0.5 * _shear_factor(phi[a], phi[b], beta) * loc[a, b] ** 2 / (2.0 * G)
     return w

@@ -33,7 +33,6 @@ PARAMETERS_CONCRETE = (
     ("P_GF", 1, "fracture energy, N/m"), ("P_CRATE", 1, "1: compressive DIF"),
     ("P_TRATE", 1, "1: tensile DIF"), ("P_HBAND", 1, "crack band width, m"),
     ("P_SHEAR", 1, "shear retention factor of a crack"),
-    ("P_SHEARMODE", 1, "shear transfer across a crack: 0 from the damage, 1 from the opening"),
 )
 
 # state columns

@@ -114,11 +114,7 @@ properties:
         type: number
         minimum: 0
         maximum: 1
-        description: "Concrete: shear retention factor beta of a crack, the smallest factor on the shear stiffness across it, max(psi_a psi_b, beta) (aggregate interlock; default 0: none)."
-      shear_transfer:
-        type: string
-        enum: [damage, opening]
-        description: "Concrete: what sets the factor psi_a on the shear stiffness across crack normal a. damage (default): psi_a = sqrt(1 - d_a), the symmetric degradation; a closed crack keeps it. opening: psi_a = 1 - w_a / w_u from the current opening w_a = h d_a max(e_a, 0) (Rots 1988 with p = 1, in the crack width): full shear once the crack closes, none once it is stress-free, the same for any crack band."
+        description: "Concrete: shear retention factor beta of a crack, the smallest factor on the shear stiffness across it, max(phi_a phi_b, beta) (aggregate interlock; default 0: none)."
       rate_effects:
         type: object
         additionalProperties: false
