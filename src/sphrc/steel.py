@@ -3,9 +3,9 @@
     f = q - sigma_y(eps_p_eq),   q = sqrt(3/2 s:s)
 
 with sigma_y = f_y SDIF + H eps_p_eq (linear hardening) or a piecewise-linear flow-stress
-curve (``hardening_curve``) raised by the same rate increase (SDIF - 1) f_y. Radial return: q_trial - 3G d eps_p_eq =
-sigma_y(eps_p_eq + d eps_p_eq), solved exactly segment by segment (_plastic_increment; the
-bars' uniaxial update uses the same with E for 3G). Beyond the fracture strain the particle
+curve (``hardening_curve``) raised by the same rate increase (SDIF - 1) f_y. Radial return:
+q_trial - 3G d eps_p_eq = sigma_y(eps_p_eq + d eps_p_eq), solved exactly segment by segment
+(_plastic_increment; the bars' uniaxial update uses the same with E for 3G). Beyond the fracture strain the particle
 carries no stress any more (recorded as failed).
 """
 
@@ -30,12 +30,18 @@ def _segment(prm, k):
 
 
 @kernel(inline="always")
-def _flow_stress(prm, eqps, sdif):
-    """sigma_y at the equivalent plastic strain ``eqps``: the curve plus (SDIF - 1) f_y."""
+def _segment_of(prm, eqps):
+    """Index of the curve segment that holds the equivalent plastic strain ``eqps``."""
     k = 0
     while k + 1 < int(prm[P_NCURVE]) and prm[P_CURVE_EP + k + 1] <= eqps:
         k += 1
-    e0, s0, h, _ = _segment(prm, k)
+    return k
+
+
+@kernel(inline="always")
+def _flow_stress(prm, eqps, sdif):
+    """sigma_y at the equivalent plastic strain ``eqps``: the curve plus (SDIF - 1) f_y."""
+    e0, s0, h, _ = _segment(prm, _segment_of(prm, eqps))
     return s0 + h * (eqps - e0) + (sdif - 1.0) * prm[P_FY]
 
 
@@ -46,9 +52,7 @@ def _plastic_increment(prm, eqps, q, c, sdif):
     the root lies on the first segment whose own solution does not pass its end."""
     n = int(prm[P_NCURVE])
     q_static = q - (sdif - 1.0) * prm[P_FY]
-    k = 0
-    while k + 1 < n and prm[P_CURVE_EP + k + 1] <= eqps:
-        k += 1
+    k = _segment_of(prm, eqps)
     while True:
         e0, s0, h, e1 = _segment(prm, k)
         d = (q_static - s0 - h * (eqps - e0)) / (c + h)
