@@ -63,7 +63,8 @@ def parameter_row(mat, spacing):
         row[P_FY] = mat["yield_strength"]
         curve = mat.get("hardening_curve")
         if curve is None:  # linear hardening: one point (0, f_y) and the slope H
-            row[P_NCURVE], row[P_CURVE_EP], row[P_CURVE_S], row[P_H] = 1, 0.0, mat["yield_strength"], mat["hardening_modulus"]
+            row[P_NCURVE], row[P_H] = 1, mat["hardening_modulus"]
+            row[P_CURVE_EP], row[P_CURVE_S] = 0.0, mat["yield_strength"]
         else:  # constant beyond the curve's last point
             n = len(curve["stress"])
             row[P_NCURVE], row[P_H] = n, 0.0

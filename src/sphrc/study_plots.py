@@ -186,17 +186,15 @@ def _share(run, f):
 def face_view(run):
     """The final state of the concrete as (x, z) grids on the lattice columns: deformed
     coordinates, crack damage and the largest crack opening reached (largest over the three
-    crack normals; files without ``crack_opening`` give NaN) of the side face y = max, the
-    face a photograph of the test shows, and the largest compaction -eps_v^p through the width
+    crack normals) of the side face y = max, the face a photograph of the test shows, and the largest compaction -eps_v^p through the width
     (crushing under the striker starts at the mid-plane). Mirrored about mid-span (x = 0)
     unless the run modelled the whole beam. ``run`` is one run's output."""
     concrete = run.material_index.values == 0
     X = run.reference_position.values[concrete]
     x = X + run.displacement.values[concrete]
-    opening = (run.crack_opening.values[concrete].max(axis=1) if "crack_opening" in run
-               else np.full(len(X), np.nan))
     df = pd.DataFrame({"X": np.round(X[:, 0], 9), "Z": np.round(X[:, 2], 9), "x": x[:, 0], "z": x[:, 2],
-                       "damage": run.damage.values[concrete].max(axis=1), "crack_opening": opening,
+                       "damage": run.damage.values[concrete].max(axis=1),
+                       "crack_opening": run.crack_opening.values[concrete].max(axis=1),
                        "compaction": -run.volumetric_plastic_strain.values[concrete]})
     face = df[np.isclose(X[:, 1], X[:, 1].max())]
     grids = {k: face.pivot(index="Z", columns="X", values=k).values for k in ("x", "z", "damage", "crack_opening")}
@@ -224,8 +222,8 @@ def plot_damage(run_files, png, pdf):
                                constrained_layout=True)
         for row, run in enumerate(runs):
             g = face_view(run)
-            g["crack_opening"] = np.where(g["crack_opening"] * 1e3 >= CRACK_WIDTHS_MM[0], g["crack_opening"] * 1e3,
-                                          np.nan)
+            w = g["crack_opening"] * 1e3  # mm; below the first class no crack is drawn
+            g["crack_opening"] = np.where(w >= CRACK_WIDTHS_MM[0], w, np.nan)
             what = (f"{run.attrs['specimen']}, H = {float(run.attrs['drop_height_m']):g} m, "
                     f"t = {float(run.time[-1]) * 1e3:.0f} ms")
             for col, (var, cmap, norm, title) in enumerate([
