@@ -77,6 +77,8 @@ def test_the_impact_solver_defaults_come_from_the_impact_schema():
     x = load_schema("impact")["properties"]["solver"]["x-defaults"]
     assert case["solver"]["contact_stiffness"] == x["contact_stiffness"] == 10.0
     assert load_schema("case")["properties"]["solver"]["properties"]["contact_stiffness"]["default"] == 1.0
+    assert case["solver"]["contact_surface"] == x["contact_surface"] == "faces"
+    assert load_schema("case")["properties"]["solver"]["properties"]["contact_surface"]["default"] == "particles"
 
 
 def test_measurement_defaults_of_the_library_and_the_workflow_schema_agree():

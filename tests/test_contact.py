@@ -77,7 +77,7 @@ def test_support_friction_follows_regularised_coulomb():
     p.x[:] = p.X
     p.v[:] = [0.002, 0.0, -0.1]  # sliding along x at 2 mm/s, approaching along z
     roller = RigidCylinder("support", [0.0, 0.0, -0.025], [0, 1, 0], 0.025, friction=mu, slip_velocity=v_slip)
-    force = roller.contact(p, np.array([E]), 1.0)
+    force = roller.contact(p.x, p.v, np.array([E * dx]), dx / 2, p.f_contact)
     penetration = 0.025 + dx / 2 - (0.004 + 0.025)
     fn = E * dx * penetration
     np.testing.assert_allclose(force, [-mu * fn * np.tanh(0.002 / v_slip), 0.0, fn], rtol=1e-12)

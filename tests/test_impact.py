@@ -23,8 +23,8 @@ def impact_case(**over):
 
 @pytest.fixture(scope="module")
 def s1616():
-    # the example case up to just past its peak (13.9 ms at this spacing) instead of 30 ms
-    sim = ImpactSimulation(impact_case(snapshots=[0.005, 0.01, 0.015], time={"end": 0.016, "output_interval": 1e-4}))
+    # the example case up to just past its peak (16.4 ms at this spacing) instead of 30 ms
+    sim = ImpactSimulation(impact_case(snapshots=[0.005, 0.01, 0.015], time={"end": 0.017, "output_interval": 1e-4}))
     sim.run(progress=False)
     return sim, sim.to_dataset()
 
@@ -44,7 +44,7 @@ def test_energy_balance_s1616_1p2m(s1616):
 def test_peak_displacement_reported_with_rigid_plastic_estimate(s1616):
     # acceptance: the run completes; the peak mid-span deflection is finite and positive and is
     # reported beside the rigid-plastic estimate m g H / (4 M_p / L) from the section analysis.
-    # Not a validation: the two agree within a factor of 3 (measured 30 mm vs 47 mm).
+    # Not a validation: the two agree within a factor of 3 (measured 35 mm vs 47 mm).
     sim, ds = s1616
     peak = ds.attrs["peak_midspan_displacement_m"]
     estimate = ds.attrs["rigid_plastic_deflection_m"]
@@ -122,12 +122,14 @@ def test_quasi_static_bending_first_yield_load():
     assert abs(load / p_y - 1) < 0.15
 
 
-def test_rigid_bodies_rest_on_the_discrete_surface():
-    # the striker starts exactly `gap` above the nearest particle surfaces and the rollers touch
-    # them (particles sit half a spacing off the symmetry lines, so the continuum geometry would
-    # leave 12.5 mm and 2 mm gaps at dx = 25 mm); tolerance round-off
-    sim = ImpactSimulation(impact_case(gap=0.002))
-    X, rp = sim.particles.X, sim.particles.spacing / 2
+@pytest.mark.parametrize("surface", ["particles", "faces"])
+def test_rigid_bodies_rest_on_the_discrete_surface(surface):
+    # the striker starts exactly `gap` above the nearest contact points and the rollers touch
+    # them: particle spheres of radius dx/2 (they sit half a spacing off the symmetry lines, so
+    # the continuum geometry would leave 12.5 mm and 2 mm gaps at dx = 25 mm) or the face
+    # points (radius 0, an eighth of a spacing off those lines); tolerance round-off
+    sim = ImpactSimulation(impact_case(gap=0.002, solver={"contact_surface": surface}))
+    X, rp = sim.assembly.contact.X, sim.assembly.contact.radius
     striker, support = sim.rigid[0], sim.rigid[1]
     assert np.linalg.norm(X - striker.center, axis=1).min() - (striker.radius + rp) == pytest.approx(0.002, abs=1e-12)
     d = X - support.point

@@ -16,6 +16,7 @@ from . import tlsph
 from .bond import BP_K0
 from .config import check_material
 from .contact import RigidPlane, RigidSphere
+from .contact_points import FaceContact, ParticleContact, contact_points
 from .materials import MaterialTable
 from .neighbours import NeighbourList, build_neighbours, reverse_pairs
 from .particles import Particles, box_lattice, line_points
@@ -36,7 +37,7 @@ class Assembly:
     members: Members | None  # bonded truss members of the reinforcement
     pairs: tlsph.Pairs  # what the per-step kernels need of the pairs: rows, geometry, weights G_ij, G_ji
     Gsum: np.ndarray  # (N, 3) sum_j G_ij per particle
-    E_contact: np.ndarray  # (N,) Young's modulus in the contact law (0: bar nodes)
+    contact: ParticleContact | FaceContact  # the points at which rigid bodies touch the body
     dt_contact: float  # time-step limit of the penalty and bond springs, s
     rigid: list  # rigid bodies (contact.RigidPlane, RigidCylinder, RigidSphere)
     probes: dict  # name: reference point of a recorded displacement and velocity
@@ -63,12 +64,14 @@ def gradient_weights(particles, nl, h, planes, correction):
     return G, Gsum, G[reverse], reverse
 
 
-def assemble(particles, materials, planes, rigid, probes, solver, gravity, lines=(), bond=None):
-    """Neighbours, gradient weights, material table, reinforcement and contact limits of
-    ``particles``.
+def assemble(particles, materials, planes, rigid, probes, solver, gravity, lattice, lines=(), bond=None):
+    """Neighbours, gradient weights, material table, reinforcement, contact points and limits
+    of ``particles``.
 
-    ``lines``: reinforcement lines (reinforcement.build_members) whose nodes are particles
-    outside the SPH continuum, bonded to ``materials[0]`` by the ``bond`` law."""
+    ``lattice``: (lower corner, counts, steps) of the cell-centred lattice that the first
+    particles fill (their faces carry the ``faces`` contact points). ``lines``: reinforcement
+    lines (reinforcement.build_members) whose nodes are particles outside the SPH continuum,
+    bonded to ``materials[0]`` by the ``bond`` law."""
     p = particles
     table = MaterialTable.build(materials, p.material, solver["crack_band_factor"] * p.spacing)
     h = solver["smoothing_length_ratio"] * p.spacing
@@ -97,9 +100,9 @@ def assemble(particles, materials, planes, rigid, probes, solver, gravity, lines
         k = members.transverse_stiffness + members.bond_params[:, BP_K0] * members.perimeter_length
         dt_contact = min(dt_contact, float(np.sqrt(p.mass[members.node] / k).min()))
     pairs = tlsph.Pairs(nl.offsets, nl.j, nl.mirror, offsets, pair_dX, pair_hg_weight, reverse, G, Grev)
+    E_contact = np.where(active, table.E, 0.0)  # bar nodes lie inside the concrete
     return Assembly(p, table, h, planes, active, nl, members, pairs, Gsum,
-                    np.where(active, table.E, 0.0),  # bar nodes lie inside the concrete
-                    float(dt_contact), list(rigid), dict(probes), solver, np.array(gravity, dtype=float))
+                    contact_points(solver, p, E_contact, lattice, planes), float(dt_contact), list(rigid), dict(probes), solver, np.array(gravity, dtype=float))
 
 
 def box_model(case):
@@ -130,7 +133,9 @@ def box_model(case):
     planes = np.array([np.nan if c["symmetry"][a] is None else c["symmetry"][a] for a in "xyz"])
     rigid = [RigidPlane(w["name"], w["point"], w["normal"]) for w in c["walls"]]
     rigid += [RigidSphere(b["name"], b["center"], b["radius"], b["mass"], b["velocity"]) for b in c["spheres"]]
-    model = assemble(particles, materials, planes, rigid, c["probes"], c["solver"], c["gravity"], lines, c["bond"])
+    lattice = (geo["lower"], np.rint((np.array(geo["upper"]) - geo["lower"]) / dx).astype(int), np.full(3, dx))
+    model = assemble(particles, materials, planes, rigid, c["probes"], c["solver"], c["gravity"], lattice,
+                     lines, c["bond"])
     particles.v[:] = c["initial_velocity"]
     for box in c["fixed"]:
         inside = np.all((X >= np.array(box["lower"]) - 1e-12) & (X <= np.array(box["upper"]) + 1e-12), axis=1)

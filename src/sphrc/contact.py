@@ -1,10 +1,11 @@
-"""Penalty contact between particles and rigid bodies (planes, cylinders, spheres).
+"""Penalty contact between a body's contact points and rigid bodies (planes, cylinders, spheres).
 
-A particle of radius r_p = dx / 2 penetrating a rigid surface by d > 0 (plane: d = r_p -
-(x - p) . n; sphere or cylinder of radius R: d = R + r_p - distance to the centre or axis)
-receives the normal force f = k d n with k = kappa E_i dx, i.e. a contact pressure
-kappa E d / dx on the particle's face area dx^2 (kappa: ``solver.contact_stiffness``). The
-normal force is conservative; its work is recorded so the energy balance stays closed.
+A contact point of radius r_p (a particle, r_p = dx / 2, or a face quadrature point, r_p = 0:
+``contact_points``) penetrating a rigid surface by d > 0 (plane: d = r_p - (x - p) . n;
+sphere or cylinder of radius R: d = R + r_p - distance to the centre or axis) receives the
+normal force f = k_q d n with the point's stiffness k_q (a contact pressure kappa E d / dx on
+its area; kappa: ``solver.contact_stiffness``). The normal force is conservative; its work is
+recorded so the energy balance stays closed.
 """
 
 import numpy as np
@@ -14,10 +15,9 @@ from .jit import kernel
 
 
 @kernel(parallel=True)
-def _plane_contact(x, E, spacing, point, normal, kappa, f_contact):
-    """Add the force of one rigid plane to f_contact; return the total force on the particles."""
+def _plane_contact(x, stiffness, rp, point, normal, f_contact):
+    """Add the force of one rigid plane to f_contact; return the total force on the points."""
     n = x.shape[0]
-    rp = 0.5 * spacing
     fx = 0.0
     fy = 0.0
     fz = 0.0
@@ -26,7 +26,7 @@ def _plane_contact(x, E, spacing, point, normal, kappa, f_contact):
             + (x[i, 2] - point[2]) * normal[2]
         d = rp - gap
         if d > 0.0:
-            f = kappa * E[i] * spacing * d
+            f = stiffness[i] * d
             f_contact[i, 0] += f * normal[0]
             f_contact[i, 1] += f * normal[1]
             f_contact[i, 2] += f * normal[2]
@@ -37,16 +37,15 @@ def _plane_contact(x, E, spacing, point, normal, kappa, f_contact):
 
 
 @kernel(parallel=True)
-def _round_contact(x, v, E, spacing, point, axis, radius, rim, kappa, mu, v_slip, f_contact):
+def _round_contact(x, v, stiffness, rp, point, axis, radius, rim, mu, v_slip, f_contact):
     """Penalty contact with a rigid cylinder (axis through ``point`` along the unit ``axis``)
     or, with ``axis`` = 0, a sphere centred at ``point``; regularised Coulomb friction
     |f_t| = mu f_n tanh(|v_t| / v_slip) against the particle's sliding velocity (a fixed
     body). A sphere with ``rim`` < ``radius`` is the spherical cap of a vertical cylinder of
     radius ``rim`` (a striker's rounded end): where the nearest point of the sphere would lie
     outside the cap, the nearest point is on the cap's rim circle. Returns the total force on
-    the particles."""
+    the points."""
     n = x.shape[0]
-    rp = 0.5 * spacing
     rim_depth = np.sqrt(max(radius * radius - rim * rim, 0.0))
     fx = 0.0
     fy = 0.0
@@ -69,7 +68,7 @@ def _round_contact(x, v, E, spacing, point, axis, radius, rim, kappa, mu, v_slip
             r = np.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
             pen = rp - r
         if pen > 0.0 and r > 0.0:
-            fn = kappa * E[i] * spacing * pen
+            fn = stiffness[i] * pen
             n0, n1, n2 = d0 / r, d1 / r, d2 / r
             g0, g1, g2 = fn * n0, fn * n1, fn * n2
             if mu > 0.0:
@@ -100,9 +99,9 @@ class RigidPlane:
         self.point = np.asarray(point, float)
         self.normal = np.asarray(normal, float) / np.linalg.norm(normal)
 
-    def contact(self, particles, E, kappa):
-        return np.array(_plane_contact(particles.x, E, particles.spacing, self.point, self.normal,
-                                       float(kappa), particles.f_contact))
+    def contact(self, x, v, stiffness, rp, f):
+        """Add its force on the contact points (positions x, velocities v) to f; return the total."""
+        return np.array(_plane_contact(x, stiffness, rp, self.point, self.normal, f))
 
 
 class RigidCylinder:
@@ -116,10 +115,9 @@ class RigidCylinder:
         self.axis = np.asarray(axis, float) / np.linalg.norm(axis)
         self.radius, self.friction, self.slip_velocity = float(radius), float(friction), float(slip_velocity)
 
-    def contact(self, particles, E, kappa):
-        p = particles
-        return np.array(_round_contact(p.x, p.v, E, p.spacing, self.point, self.axis, self.radius, np.inf,
-                                       float(kappa), self.friction, self.slip_velocity, p.f_contact))
+    def contact(self, x, v, stiffness, rp, f):
+        return np.array(_round_contact(x, v, stiffness, rp, self.point, self.axis, self.radius, np.inf,
+                                       self.friction, self.slip_velocity, f))
 
 
 class RigidSphere:
@@ -138,7 +136,6 @@ class RigidSphere:
         self.velocity = np.asarray(velocity, float)
         self.start = self.center.copy()
 
-    def contact(self, particles, E, kappa):
-        p = particles
-        return np.array(_round_contact(p.x, p.v, E, p.spacing, self.center, np.zeros(3),
-                                       self.radius, self.rim, float(kappa), 0.0, 1.0, p.f_contact))
+    def contact(self, x, v, stiffness, rp, f):
+        return np.array(_round_contact(x, v, stiffness, rp, self.center, np.zeros(3),
+                                       self.radius, self.rim, 0.0, 1.0, f))

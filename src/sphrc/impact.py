@@ -25,7 +25,7 @@ from .particles import Particles
 from .run_output import check_run_output
 from .section import rigid_plastic_estimate
 from .simulation import Simulation
-from .specimen import build_specimen, load_specimen, load_specimen_model
+from .specimen import build_specimen, lattice_cells, load_specimen, load_specimen_model, model_box
 
 FACTOR = {"quarter": 4, "half": 2, "full": 1}
 
@@ -130,13 +130,15 @@ class ImpactSimulation(Simulation):
             if sup["uplift_restraint"]:
                 rigid.append(RigidCylinder(f"hold-down-{k}", [x, 0.0, d + sup["radius"]], [0, 1, 0],
                                            sup["radius"], sup["friction"]))
-        for body in rigid:  # rest every body on the discrete surface (see _place)
-            _place(body, model.X, dx / 2, c["gap"] if body.moving else 0.0)
         probes = {"midspan_bottom": [0.0, 0.0, 0.0], "midspan_top": [0.0, 0.0, d],
                   "midspan_mid_height": [0.0, 0.0, d / 2], "support_mid_height": [span / 2, 0.0, d / 2]}
         bond = bond_law(load_yaml(c["materials"]), spec)
-        super().__init__(c, assemble(particles, model.materials, model.planes, rigid, probes, c["solver"],
-                                     c["gravity"], model.reinforcement_lines(), bond))
+        lo, hi = model_box(spec, c["model"])
+        assembly = assemble(particles, model.materials, model.planes, rigid, probes, c["solver"], c["gravity"],
+                            (lo, *lattice_cells(lo, hi, dx)), model.reinforcement_lines(), bond)
+        for body in rigid:  # rest every body on the discrete surface (see _place)
+            _place(body, assembly.contact.X, assembly.contact.radius, c["gap"] if body.moving else 0.0)
+        super().__init__(c, assembly)
         inelastic = [m["model"] for m in model.materials] == ["concrete"] + ["steel"] * (len(model.materials) - 1)
         self.estimate = (rigid_plastic_estimate(spec, materials, c.get("drop_height", 0.0), float(np.linalg.norm(c["gravity"])))
                          if inelastic else None)
@@ -219,9 +221,9 @@ class ImpactSimulation(Simulation):
 
 
 def _place(body, X, rp, clearance):
-    """Shift a rigid sphere or cylinder along z until its smallest distance to the particle
-    surfaces (radius rp) is ``clearance``. Particles sit half a spacing off the symmetry
-    lines, so a body placed by the continuum geometry would leave a gap of up to
+    """Shift a rigid sphere or cylinder along z until its smallest distance to the contact
+    points X (spheres of radius rp) is ``clearance``. Particles sit half a spacing off the
+    symmetry lines, so a body placed by the continuum geometry would leave a gap of up to
     dx^2 / (8 (R + rp)) to the nearest particles (2 mm for a 25 mm roller at dx = 25 mm)."""
     p = body.center if hasattr(body, "center") else body.point
     d = X - p

@@ -91,8 +91,11 @@ class Simulation:
         element and bond states advance by dt. Returns the bond work increment."""
         p, s, el = self.particles, self.case["solver"], self.materials
         p.f_contact[:] = 0.0
+        contact = self.assembly.contact
+        x, v, f = contact.points(p)
         for k, body in enumerate(self.rigid):
-            self.wall_force[k] = body.contact(p, self.assembly.E_contact, s["contact_stiffness"])
+            self.wall_force[k] = body.contact(x, v, contact.stiffness, contact.radius, f)
+        contact.finish(p)
         av = s["artificial_viscosity"]
         tlsph._damage_scale(p.state, self.assembly.active, s["hourglass_damage_floor"], self._hg_scale)
         self._pair_forces(self._hg_scale, av["alpha"], av["beta"])

@@ -194,10 +194,16 @@ def model_box(spec, model):
     return lo, np.array([L / 2, b / 2, d])
 
 
+def lattice_cells(lower, upper, dx):
+    """Counts and per-axis spacings of the cell-centred lattice filling [lower, upper] with
+    spacings closest to dx."""
+    counts = np.maximum(np.rint((upper - lower) / dx).astype(int), 1)
+    return counts, (upper - lower) / counts
+
+
 def fitted_lattice(lower, upper, dx):
     """Cell-centred lattice filling [lower, upper] with per-axis spacings closest to dx."""
-    counts = np.maximum(np.rint((upper - lower) / dx).astype(int), 1)
-    steps = (upper - lower) / counts
+    counts, steps = lattice_cells(lower, upper, dx)
     axes = [lower[k] + (np.arange(counts[k]) + 0.5) * steps[k] for k in range(3)]
     grid = np.meshgrid(*axes, indexing="ij")
     return np.stack([g.ravel() for g in grid], axis=1), float(np.prod(steps))

@@ -272,7 +272,18 @@ properties:
         type: number
         default: 1.0
         exclusiveMinimum: 0
-        description: Penalty factor kappa, contact stiffness k = kappa E dx per particle.
+        description: "Penalty factor kappa: a contact pressure kappa E d / dx at penetration d (a stiffness kappa E dx per particle, kappa E A_q / dx per face point)."
+      contact_surface:
+        type: string
+        enum: [particles, faces]
+        default: particles
+        description: "Where rigid bodies touch the body (contact_points.py). particles: every particle is a contact sphere of radius dx / 2, so a round striker meets the bumps of the top layer and one particle ring carries the load until the tip has sunk about dx^2 / (2 R). faces: quadrature points on the lattice's faces (not on symmetry planes), bilinearly tied to the face layer of particles, so the load spreads over the patch the body touches on the flat face."
+      contact_points_per_spacing:
+        type: integer
+        default: 4
+        minimum: 1
+        maximum: 16
+        description: "Face contact points per particle spacing along each face direction (contact_surface: faces); 4 resolves a contact patch one spacing wide by 16 points."
       artificial_viscosity:
         type: object
         default: {}

@@ -28,5 +28,5 @@ properties:
     items: {type: number, minimum: 0}
     default: []
     description: "Times (s) at which particle fields are saved (netCDF and a ParaView .pvd series)."
-  solver: {type: object, default: {}, x-defaults: {contact_stiffness: 10.0}, description: "As in a case (case.schema.yaml), with the defaults of x-defaults replacing the case's: contact_stiffness 10 (converged, see the Hertz test)."}
+  solver: {type: object, default: {}, x-defaults: {contact_stiffness: 10.0, contact_surface: faces}, description: "As in a case (case.schema.yaml), with the defaults of x-defaults replacing the case's: contact_stiffness 10 (converged, see the Hertz test); contact_surface faces (the striker and rollers touch the flat faces, so the load spreads over the patch they touch; see contact_points.py and docs/method.md)."}
   time: {type: object, description: "As in a case: end and output_interval, s."}
