@@ -62,12 +62,12 @@ def test_cap_contact_uses_the_rim_beyond_the_cap():
     rim_point = centre + [rim, 0.0, -depth]
     x = np.array([rim_point + [0.003, 0.0, -0.001], centre + [0.0, 0.0, -R - 0.002]])
     f = np.zeros((2, 3))
-    _round_contact(x, np.zeros((2, 3)), np.full(2, 1.0), dx, centre, np.zeros(3), R, rim, 1.0, 0.0, 1.0, f)
+    _round_contact(x, np.zeros((2, 3)), np.full(2, dx), dx / 2, centre, np.zeros(3), R, rim, 0.0, 1.0, f)
     e = x[0] - rim_point
     assert_allclose(f[0], dx * (dx / 2 - np.linalg.norm(e)) * e / np.linalg.norm(e), rtol=1e-12)
     assert_allclose(f[1], [0.0, 0.0, -dx * (R + dx / 2 - (R + 0.002))], rtol=1e-12, atol=1e-15)
     g = np.zeros((2, 3))  # a full sphere pushes the first particle too, from its centre
-    _round_contact(x[:1], np.zeros((1, 3)), np.ones(1), dx, centre, np.zeros(3), R, np.inf, 1.0, 0.0, 1.0, g[:1])
+    _round_contact(x[:1], np.zeros((1, 3)), np.full(1, dx), dx / 2, centre, np.zeros(3), R, np.inf, 0.0, 1.0, g[:1])
     assert np.linalg.norm(g[0]) > np.linalg.norm(f[0])
 
 

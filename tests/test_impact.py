@@ -93,8 +93,9 @@ def test_quarter_and_full_models_agree(tmp_path):
 
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason="open: with the bars as bonded truss members and the hourglass control "
-                   "the first yield of the bottom bars comes at +20 % of 4 M_y / L (107 vs 89 kN; +12 % before); "
-                   "not yet understood (hourglass stiffness, bond slip or load spread)")
+                   "the first yield of the bottom bars comes at +15.4 % of 4 M_y / L (103 vs 89 kN; +19.5 % with "
+                   "the particle-sphere contact, +12 % before the truss bars); not yet understood "
+                   "(hourglass stiffness, bond slip or load spread)")
 def test_quasi_static_bending_first_yield_load():
     # acceptance: quasi-static three-point bending (displacement control at 0.1 m/s, about 20
     # beam periods to yield, coarse dx = 25 mm, rates off): the load at which the bottom bars
