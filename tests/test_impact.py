@@ -92,6 +92,31 @@ def test_quarter_and_full_models_agree(tmp_path):
 
 
 @pytest.mark.slow
+def test_elastic_beam_on_rollers_has_the_simply_supported_stiffness(tmp_path):
+    # reference: Timoshenko beam, P / w = 1 / (L^3 / (48 E I) + L / (4 k G A)), k = 5/6, for
+    # the elastic S1616 beam pressed slowly at mid-span (0.02 m/s to 0.5 mm, about five beam
+    # periods; stiffness fitted over the second half, deflection at mid-height relative to
+    # the support). Tolerance 5 %: the load spreads over the striker's patch and the fit
+    # averages the beam's vibration. Measured -3.2 % with the face contact; the particle
+    # spheres give +28 %, because a roller between two particle columns touches both (and so
+    # does the hold-down roller), a couple one spacing wide that resists the end rotation.
+    v, end = 0.02, 0.025
+    case = impact_case(materials=str(elastic_materials(tmp_path)), loading="displacement_control",
+                       loading_velocity=v, gap=0.0, gravity=[0.0, 0.0, 0.0], snapshots=[], rate_effects=False,
+                       time={"end": end, "output_interval": 2.5e-4})
+    case.pop("drop_height")
+    sim = ImpactSimulation(case)
+    sim.run(progress=False)
+    ds = sim.to_dataset()
+    late = ds.time.values > end / 2
+    k = np.polyfit(ds.midspan_deflection_mid_height.values[late], ds.impact_force.values[late], 1)[0]
+    L, b, h = sim.spec["span"], sim.spec["width"], sim.spec["depth"]
+    E, nu = 30.46e9, 0.2  # elastic_materials
+    k_timoshenko = 1 / (L ** 3 / (48 * E * b * h ** 3 / 12) + L / (4 * 5 / 6 * E / (2 * (1 + nu)) * b * h))
+    assert abs(k / k_timoshenko - 1) < 0.05
+
+
+@pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason="open: with the bars as bonded truss members and the hourglass control "
                    "the first yield of the bottom bars comes at +15.4 % of 4 M_y / L (103 vs 89 kN; +19.5 % with "
                    "the particle-sphere contact, +12 % before the truss bars); not yet understood "
