@@ -91,19 +91,14 @@ def test_quarter_and_full_models_agree(tmp_path):
     assert abs(peaks["quarter"] / peaks["full"] - 1) < 0.03
 
 
-@pytest.mark.slow
-def test_elastic_beam_on_rollers_has_the_simply_supported_stiffness(tmp_path):
-    # reference: Timoshenko beam, P / w = 1 / (L^3 / (48 E I) + L / (4 k G A)), k = 5/6, for
-    # the elastic S1616 beam pressed slowly at mid-span (0.02 m/s to 0.5 mm, about five beam
-    # periods; stiffness fitted over the second half, deflection at mid-height relative to
-    # the support). Tolerance 5 %: the load spreads over the striker's patch and the fit
-    # averages the beam's vibration. Measured -3.2 % with the face contact; the particle
-    # spheres give +28 %, because a roller between two particle columns touches both (and so
-    # does the hold-down roller), a couple one spacing wide that resists the end rotation.
+def pressed_beam_stiffness(tmp_path, surface):
+    """Mid-span load over mid-height deflection (relative to the support) of the elastic S1616
+    beam pressed slowly (0.02 m/s to 0.5 mm, about five beam periods; fitted over the second
+    half), and the Timoshenko stiffness 1 / (L^3 / (48 E I) + L / (4 k G A)), k = 5/6."""
     v, end = 0.02, 0.025
     case = impact_case(materials=str(elastic_materials(tmp_path)), loading="displacement_control",
                        loading_velocity=v, gap=0.0, gravity=[0.0, 0.0, 0.0], snapshots=[], rate_effects=False,
-                       time={"end": end, "output_interval": 2.5e-4})
+                       time={"end": end, "output_interval": 2.5e-4}, solver={"contact_surface": surface})
     case.pop("drop_height")
     sim = ImpactSimulation(case)
     sim.run(progress=False)
@@ -112,8 +107,26 @@ def test_elastic_beam_on_rollers_has_the_simply_supported_stiffness(tmp_path):
     k = np.polyfit(ds.midspan_deflection_mid_height.values[late], ds.impact_force.values[late], 1)[0]
     L, b, h = sim.spec["span"], sim.spec["width"], sim.spec["depth"]
     E, nu = 30.46e9, 0.2  # elastic_materials
-    k_timoshenko = 1 / (L ** 3 / (48 * E * b * h ** 3 / 12) + L / (4 * 5 / 6 * E / (2 * (1 + nu)) * b * h))
+    return k, 1 / (L ** 3 / (48 * E * b * h ** 3 / 12) + L / (4 * 5 / 6 * E / (2 * (1 + nu)) * b * h))
+
+
+@pytest.mark.slow
+def test_elastic_beam_on_rollers_has_the_simply_supported_stiffness(tmp_path):
+    # reference: the Timoshenko stiffness of the simply supported beam (pressed_beam_stiffness).
+    # Tolerance 5 %: the load spreads over the striker's patch and the fit averages the beam's
+    # vibration. Measured -3.2 % with the face contact (the default).
+    k, k_timoshenko = pressed_beam_stiffness(tmp_path, "faces")
     assert abs(k / k_timoshenko - 1) < 0.05
+
+
+@pytest.mark.slow
+def test_particle_sphere_rollers_resist_the_end_rotation(tmp_path):
+    # the particle-sphere contact's artefact, shown so that the docs' claim is checked: a roller
+    # between two particle columns touches both (so does the hold-down roller), a couple one
+    # spacing wide that resists the end rotation. The same beam is more than 15 % stiffer than
+    # the simply supported one (measured +28 %); the face contact is within 5 % (test above)
+    k, k_timoshenko = pressed_beam_stiffness(tmp_path, "particles")
+    assert k / k_timoshenko > 1.15
 
 
 @pytest.mark.slow

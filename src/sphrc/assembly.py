@@ -19,7 +19,7 @@ from .contact import RigidPlane, RigidSphere
 from .contact_points import FaceContact, ParticleContact, contact_points
 from .materials import MaterialTable
 from .neighbours import NeighbourList, build_neighbours, reverse_pairs
-from .particles import Particles, box_lattice, line_points
+from .particles import Particles, box_lattice, lattice_cells, line_points
 from .reinforcement import Members, build_members
 from .state import P_E, P_RHO
 
@@ -102,7 +102,8 @@ def assemble(particles, materials, planes, rigid, probes, solver, gravity, latti
     pairs = tlsph.Pairs(nl.offsets, nl.j, nl.mirror, offsets, pair_dX, pair_hg_weight, reverse, G, Grev)
     E_contact = np.where(active, table.E, 0.0)  # bar nodes lie inside the concrete
     return Assembly(p, table, h, planes, active, nl, members, pairs, Gsum,
-                    contact_points(solver, p, E_contact, lattice, planes), float(dt_contact), list(rigid), dict(probes), solver, np.array(gravity, dtype=float))
+                    contact_points(solver, p, E_contact, lattice, planes), float(dt_contact), list(rigid),
+                    dict(probes), solver, np.array(gravity, dtype=float))
 
 
 def box_model(case):
@@ -133,7 +134,7 @@ def box_model(case):
     planes = np.array([np.nan if c["symmetry"][a] is None else c["symmetry"][a] for a in "xyz"])
     rigid = [RigidPlane(w["name"], w["point"], w["normal"]) for w in c["walls"]]
     rigid += [RigidSphere(b["name"], b["center"], b["radius"], b["mass"], b["velocity"]) for b in c["spheres"]]
-    lattice = (geo["lower"], np.rint((np.array(geo["upper"]) - geo["lower"]) / dx).astype(int), np.full(3, dx))
+    lattice = (geo["lower"], *lattice_cells(geo["lower"], geo["upper"], dx))
     model = assemble(particles, materials, planes, rigid, c["probes"], c["solver"], c["gravity"], lattice,
                      lines, c["bond"])
     particles.v[:] = c["initial_velocity"]

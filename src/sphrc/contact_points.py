@@ -41,7 +41,7 @@ class FaceContact:
     """Quadrature points on lattice faces, bilinearly tied to the face layer of particles."""
 
     def __init__(self, X, index, weight, sign, area, E, spacing, kappa):
-        self.X, self.index, self.weight, self.sign, self.area = X, index, weight, sign, area
+        self.X, self.index, self.weight, self.sign = X, index, weight, sign
         self.radius = 0.0
         self.stiffness = kappa * area / spacing * (weight * E[index]).sum(axis=1)
         self.x, self.v, self.f = X.copy(), np.zeros_like(X), np.zeros_like(X)

@@ -21,11 +21,11 @@ import numpy as np
 from .assembly import assemble
 from .config import ConfigError, load_schema, load_yaml, validate
 from .contact import RigidCylinder, RigidSphere
-from .particles import Particles
+from .particles import Particles, lattice_cells
 from .run_output import check_run_output
 from .section import rigid_plastic_estimate
 from .simulation import Simulation
-from .specimen import build_specimen, lattice_cells, load_specimen, load_specimen_model, model_box
+from .specimen import build_specimen, load_specimen, load_specimen_model, model_box
 
 FACTOR = {"quarter": 4, "half": 2, "full": 1}
 

@@ -68,6 +68,14 @@ class Particles:
         return self.X.shape[0]
 
 
+def lattice_cells(lower, upper, dx):
+    """Counts and per-axis spacings of the cell-centred lattice filling [lower, upper] with
+    spacings closest to dx."""
+    lower, upper = np.asarray(lower, dtype=np.float64), np.asarray(upper, dtype=np.float64)
+    counts = np.maximum(np.rint((upper - lower) / dx).astype(int), 1)
+    return counts, (upper - lower) / counts
+
+
 def box_lattice(lower, upper, spacing):
     """Cell-centred cubic lattice filling the box [lower, upper] exactly.
 

@@ -20,7 +20,7 @@ import yaml
 
 from .config import ConfigError, check_material, load_schema, load_yaml, validate
 from .neighbours import build_neighbours
-from .particles import line_points
+from .particles import lattice_cells, line_points
 from .rebar import bar_section
 
 MODELS = tuple(load_schema("impact")["properties"]["model"]["enum"])  # the model extents
@@ -192,13 +192,6 @@ def model_box(spec, model):
         raise ConfigError(f"config key 'model' = {model!r} is not allowed: must be one of {list(MODELS)}")
     lo = np.array([0.0 if model != "full" else -L / 2, 0.0 if model == "quarter" else -b / 2, 0.0])
     return lo, np.array([L / 2, b / 2, d])
-
-
-def lattice_cells(lower, upper, dx):
-    """Counts and per-axis spacings of the cell-centred lattice filling [lower, upper] with
-    spacings closest to dx."""
-    counts = np.maximum(np.rint((upper - lower) / dx).astype(int), 1)
-    return counts, (upper - lower) / counts
 
 
 def fitted_lattice(lower, upper, dx):
