@@ -34,7 +34,7 @@ def test_points_tile_the_free_faces():
 
 def test_interpolation_reproduces_symmetric_linear_fields():
     # reference: a displacement u = (a x, b y, c z + e), linear and mirror-symmetric about
-    # x = 0 and y = 0, is reproduced exactly (1e-12) wherever a point lies between particle
+    # x = 0 and y = 0, is reproduced exactly (1e-15 m) wherever a point lies between particle
     # centres or between a particle and its mirror image; beyond the outermost centre at a
     # free edge the point takes that particle's displacement (the clamped coordinate)
     X, index, weight, sign, area = faces()
