@@ -1,13 +1,11 @@
-"""Face contact points (contact_points.py): interpolation, its transpose, and Hertz contact
-resolved at a coarse spacing."""
+"""Face contact points (contact_points.py): tiling, interpolation and its transpose (the Hertz
+impact with face contact is in test_hertz.py)."""
 
 import numpy as np
-import pytest
 from numpy.testing import assert_allclose
 
 from sphrc.contact_points import _interpolate, _spread, lattice_faces
 from sphrc.particles import box_lattice
-from sphrc.simulation import Simulation
 
 LOWER, UPPER, DX = np.array([0.0, 0.0, -0.03]), np.array([0.05, 0.04, 0.0]), 0.01
 COUNTS = np.rint((UPPER - LOWER) / DX).astype(int)
@@ -62,41 +60,3 @@ def test_spreading_is_the_transpose_of_interpolation():
     _spread(fq, index, weight, sign, f)
     assert_allclose((fq * vq).sum(), (f * v).sum(), rtol=1e-12)
     assert_allclose(f[:, 2].sum(), fq[:, 2].sum(), rtol=1e-12)  # z never flips: no mirror in z
-
-
-E, NU, RHO, R, V = 1e9, 0.3, 1000.0, 0.05, 5.0
-ES = E / (1 - NU ** 2)
-
-
-def hertz_strike(dx, surface):
-    """Quarter model of a 15 mm block on a fixed base struck by a sphere whose Hertz patch
-    reaches a = 5 mm (as in test_hertz.py); returns the peak force on the whole sphere."""
-    w = 0.005 ** 2 / R
-    k = 4 / 3 * ES * np.sqrt(R)
-    mass = 4 * k * w ** 2.5 / (5 * V ** 2)
-    case = {
-        "geometry": {"lower": [0, 0, -0.015], "upper": [0.015, 0.015, 0], "spacing": dx},
-        "material": {"density": RHO, "youngs_modulus": E, "poisson_ratio": NU},
-        "symmetry": {"x": 0.0, "y": 0.0},
-        "fixed": [{"lower": [-1, -1, -0.015], "upper": [1, 1, -0.015 + dx]}],
-        "spheres": [{"name": "ball", "center": [0, 0, R], "radius": R, "mass": mass / 4, "velocity": [0, 0, -V]}],
-        "solver": {"contact_stiffness": 10.0, "contact_surface": surface},
-        "time": {"end": 3.5 * w / V, "output_interval": w / V / 200},
-    }
-    ds = Simulation(case).run(progress=False).to_dataset()
-    return -4 * float(ds.wall_force.sel(wall="ball", component="z").min()), ds
-
-
-@pytest.mark.slow
-def test_face_contact_converges_from_two_spacings_per_contact_radius():
-    # the peak force with the patch resolved by 2 spacings (dx = 2.5 mm) lies within 5 % of the
-    # one with 5 spacings (1 mm), and at 1 mm face points and particle spheres agree within
-    # 1 % (measured -2.6 % and -0.2 %); the sphere rebounds with over 95 % of its speed at both
-    # spacings (nearly elastic; measured 97.5 and 98.9 %)
-    coarse, ds_c = hertz_strike(0.0025, "faces")
-    fine, ds_f = hertz_strike(0.001, "faces")
-    particles, _ = hertz_strike(0.001, "particles")
-    assert abs(coarse / fine - 1) < 0.05
-    assert abs(fine / particles - 1) < 0.01
-    for ds in (ds_c, ds_f):
-        assert float(ds.rigid_velocity.sel(wall="ball", component="z")[-1]) > 0.95 * V

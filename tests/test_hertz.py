@@ -17,17 +17,18 @@ F_HERTZ = K * W ** 1.5
 T_HERTZ = 2.943 * W / V
 
 
-def strike(half_width, kappa):
+def strike(half_width, kappa, dx=DX, surface="particles", gap=DX / 2):
     """Quarter model of a block (half-width = depth) with a fixed base; sphere at the corner
-    of the symmetry planes. Returns (force history on the sphere, times, simulation)."""
+    of the symmetry planes, ``gap`` above the block's face, contact on ``surface``. Returns
+    (force history on the sphere, times, simulation)."""
     case = {
-        "geometry": {"lower": [0, 0, -half_width], "upper": [half_width, half_width, 0], "spacing": DX},
+        "geometry": {"lower": [0, 0, -half_width], "upper": [half_width, half_width, 0], "spacing": dx},
         "material": {"density": RHO, "youngs_modulus": E, "poisson_ratio": NU},
         "symmetry": {"x": 0.0, "y": 0.0},
-        "fixed": [{"lower": [-1, -1, -half_width], "upper": [1, 1, -half_width + DX]}],
-        "spheres": [{"name": "ball", "center": [0, 0, R + DX / 2], "radius": R, "mass": MASS / 4,
+        "fixed": [{"lower": [-1, -1, -half_width], "upper": [1, 1, -half_width + dx]}],
+        "spheres": [{"name": "ball", "center": [0, 0, R + gap], "radius": R, "mass": MASS / 4,
                      "velocity": [0, 0, -V]}],
-        "solver": {"contact_stiffness": kappa},
+        "solver": {"contact_stiffness": kappa, "contact_surface": surface},
         "time": {"end": 1.3 * T_HERTZ, "output_interval": T_HERTZ / 200},
     }
     sim = Simulation(case)
@@ -67,3 +68,18 @@ def test_result_does_not_hinge_on_penalty_stiffness():
     # is stiffer than a half-space (+16 % on Hertz) but the same for both stiffnesses
     peaks = [strike(0.015, kappa)[0].max() for kappa in (10.0, 30.0)]
     assert abs(peaks[0] / peaks[1] - 1) < 0.02
+
+
+def test_face_contact_converges_from_two_spacings_per_contact_radius():
+    # the face contact (contact_points.py) on a block of 3 contact radii, the sphere touching
+    # the face: the peak force with the patch resolved by 2 spacings (dx = 2.5 mm) lies within
+    # 5 % of the one with 5 spacings (1 mm), and at 1 mm face points and particle spheres agree
+    # within 1 % (measured -2.6 % and -0.2 %); the sphere rebounds with over 95 % of its speed
+    # at both spacings (nearly elastic; measured 97.5 and 98.9 %)
+    runs = {(dx, surface): strike(0.015, 10.0, dx, surface, gap=0.0)
+            for dx, surface in ((0.0025, "faces"), (DX, "faces"), (DX, "particles"))}
+    coarse, fine, particles = (runs[key][0].max() for key in runs)
+    assert abs(coarse / fine - 1) < 0.05
+    assert abs(fine / particles - 1) < 0.01
+    for dx in (0.0025, DX):
+        assert runs[dx, "faces"][2].rigid[0].velocity[2] > 0.95 * V
