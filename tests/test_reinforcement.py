@@ -11,7 +11,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from sphrc.bond import bond_envelope
-from sphrc.config import check_material
+from sphrc.config import ConfigError, check_material
 from sphrc.simulation import Simulation
 
 D = 0.016
@@ -107,4 +107,38 @@ def test_a_bar_outside_the_concrete_is_refused():
     case = pull_out_case()
     case["reinforcement"][0].update(start=[0.0, 0.5, 0.5], end=[0.06, 0.5, 0.5])
     with pytest.raises(ValueError, match="too few to interpolate"):
+        Simulation(case)
+
+
+def test_a_bar_ending_on_a_symmetry_plane_goes_on_as_its_image():
+    # a half model's bar that starts on the symmetry plane x = 0 is joined to its mirror image
+    # by one element (reference length: twice the first node's distance, ds). Reference: a
+    # uniform axial strain eps is in equilibrium, so the truss force on every node but the
+    # free end is zero (round-off), and the element across the plane carries E A eps like the
+    # others. Without the image the node beside the plane had E A eps unbalanced and the bar
+    # slid through the concrete.
+    case = pull_out_case({"law": "elastic"}, length=0.1)
+    case["symmetry"] = {"x": 0.0}
+    sim = Simulation(case)
+    p, m = sim.particles, sim.members
+    first = m.node[np.argmin(p.X[m.node, 0])]
+    across = np.flatnonzero(m.elem_mirror)
+    assert across.size == 1 and m.elem_a[across[0]] == first and m.elem_mirror[across[0]] == 1
+    assert_allclose(m.elem_length[across[0]], 2 * p.X[first, 0], rtol=1e-12)
+    eps = 1e-4
+    p.x[:] = p.X * [1.0 + eps, 1.0, 1.0]
+    p.u[:] = p.x - p.X
+    sim._compute_forces(dt=1e-9)  # dt > 0: the element stresses are updated
+    A = np.pi * D ** 2 / 4
+    assert_allclose(m.axial_force(), STEEL["youngs_modulus"] * A * eps, rtol=1e-9)
+    last = m.node[np.argmax(p.X[m.node, 0])]
+    interior = np.setdiff1d(m.node, [last])
+    assert abs(p.f_rebar[interior, 0]).max() < 1e-9 * STEEL["youngs_modulus"] * A * eps
+
+
+def test_a_bar_ending_obliquely_on_a_symmetry_plane_is_refused():
+    case = pull_out_case()
+    case["symmetry"] = {"x": 0.0}
+    case["reinforcement"][0].update(start=[0.0, 0.01, 0.02], end=[0.06, 0.03, 0.02])
+    with pytest.raises(ConfigError, match="reinforcement.0.start"):
         Simulation(case)

@@ -14,7 +14,7 @@ import numpy as np
 
 from . import tlsph
 from .bond import BP_K0
-from .config import check_material
+from .config import ConfigError, check_material
 from .contact import RigidPlane, RigidSphere
 from .contact_points import FaceContact, ParticleContact, contact_points
 from .materials import MaterialTable
@@ -106,6 +106,20 @@ def assemble(particles, materials, planes, rigid, probes, solver, gravity, latti
                     dict(probes), solver, np.array(gravity, dtype=float))
 
 
+def _mirror_mask(point, direction, planes, dx, key):
+    """Reflection mask of the planes a bar ending at ``point`` crosses there: the bar goes on
+    as its mirror image, joined by a truss element to it (a bar lying in a plane has none)."""
+    mask = 0
+    for a in range(3):
+        if np.isnan(planes[a]) or abs(point[a] - planes[a]) > 1e-9 * dx or abs(direction[a]) < 1e-12:
+            continue
+        if abs(abs(direction[a]) - 1.0) > 1e-9:
+            raise ConfigError(f"config key '{key}' = {point.tolist()}: a bar may end on the symmetry plane "
+                              f"{'xyz'[a]} = {planes[a]} only if it is normal to it (direction {direction.tolist()})")
+        mask |= 1 << a
+    return mask
+
+
 def box_model(case):
     """The model of a validated box case (schemas/case.schema.yaml): a cubic lattice filling
     the box, embedded bars as nodes after it, walls, spheres, the initial velocity and the
@@ -117,21 +131,23 @@ def box_model(case):
     n = X.shape[0]
     mat = c["material"]
     materials, vol, rho, index = [mat], np.full(n, dx ** 3), np.full(n, float(mat["density"])), np.zeros(n)
+    planes = np.array([np.nan if c["symmetry"][a] is None else c["symmetry"][a] for a in "xyz"])
     lines = []
     for k, bar in enumerate(c["reinforcement"]):
         start, end = np.array(bar["start"], float), np.array(bar["end"], float)
         pts, ds = line_points(start, end, dx)
         area = bar.get("area", np.pi * bar["diameter"] ** 2 / 4)
         materials.append(check_material(dict(bar["material"]), where=f"reinforcement.{k}.material"))
+        direction = (end - start) / np.linalg.norm(end - start)
         lines.append({"nodes": np.arange(len(X), len(X) + len(pts)), "area": area, "diameter": bar["diameter"],
-                      "material": k + 1, "segment_length": ds,
-                      "direction": (end - start) / np.linalg.norm(end - start)})
+                      "material": k + 1, "segment_length": ds, "direction": direction,
+                      "mirror_start": _mirror_mask(start, direction, planes, dx, f"reinforcement.{k}.start"),
+                      "mirror_end": _mirror_mask(end, direction, planes, dx, f"reinforcement.{k}.end")})
         X = np.concatenate([X, pts])
         vol = np.concatenate([vol, np.full(len(pts), area * ds)])
         rho = np.concatenate([rho, np.full(len(pts), materials[-1]["density"])])
         index = np.concatenate([index, np.full(len(pts), k + 1)])
     particles = Particles(X, vol, rho, index.astype(np.int32), dx)
-    planes = np.array([np.nan if c["symmetry"][a] is None else c["symmetry"][a] for a in "xyz"])
     rigid = [RigidPlane(w["name"], w["point"], w["normal"]) for w in c["walls"]]
     rigid += [RigidSphere(b["name"], b["center"], b["radius"], b["mass"], b["velocity"]) for b in c["spheres"]]
     lattice = (geo["lower"], *lattice_cells(geo["lower"], geo["upper"], dx))
