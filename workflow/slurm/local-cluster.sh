@@ -6,7 +6,7 @@
 #   workflow/slurm/local-cluster.sh install   the Debian packages (slurm-wlm, slurmdbd, munge, mariadb-server)
 #   workflow/slurm/local-cluster.sh start     generate the config for this host and start the daemons
 #   workflow/slurm/local-cluster.sh status    the recorded daemons and whether each is running
-#   workflow/slurm/local-cluster.sh stop      stop the daemons by their recorded PIDs
+#   workflow/slurm/local-cluster.sh stop      stop the daemons by their recorded PIDs, then any job process left
 #
 # The directory is $SPHRC_SLURM_DIR (default ${TMPDIR:-/tmp}/sphrc-slurm). After `start`,
 # `source $SPHRC_SLURM_DIR/env` points sbatch, sacct, ... at the cluster (it sets SLURM_CONF).
@@ -212,7 +212,25 @@ stop() {
     done <<< "$order"
     rm -f "$PIDS"
     [[ $(readlink "$CONF_LINK") != "$DIR/etc/slurm.conf" ]] || rm -f "$CONF_LINK"
+    reap_jobs
     echo "local-cluster: stopped (logs kept in $DIR/log)"
+}
+
+# Processes of this cluster's jobs that outlived it: proctrack/linuxproc follows parent links,
+# so a job process whose parent died (a step killed at its time limit) escapes slurmd's
+# cleanup. They carry SLURM_JOB_ID and this cluster's SLURM_CONF or SPHRC_SLURM_DIR.
+reap_jobs() {
+    local environ pid vars
+    for environ in /proc/[0-9]*/environ; do
+        pid=${environ#/proc/}
+        pid=${pid%/environ}
+        [[ $pid != "$$" ]] || continue
+        vars=$(tr '\0' '\n' 2>/dev/null < "$environ") || continue
+        grep -q '^SLURM_JOB_ID=' <<< "$vars" || continue
+        grep -qxF -e "SLURM_CONF=$DIR/etc/slurm.conf" -e "SPHRC_SLURM_DIR=$DIR" <<< "$vars" || continue
+        echo "local-cluster: job process $pid ($(tr '\0' ' ' 2>/dev/null < "/proc/$pid/cmdline" | cut -c1-80)) outlived the cluster: SIGKILL" >&2
+        kill -KILL "$pid" 2>/dev/null || true
+    done
 }
 
 status() {
