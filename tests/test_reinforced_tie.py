@@ -18,7 +18,7 @@ References:
 
 What is checked is convergence, the brief's criterion: the crack pattern and the member's
 elongation at a given force must agree at 12.5 and 9.375 mm. The four-spacing study of the
-0.6 m half tie (docs/results.md) showed 100 / 94 / 70 / 66 mm spacings at 25 / 18.75 / 12.5 /
+0.6 m half tie (docs/results.md, `docs/scripts/tie_ladder.py`) showed 100 / 94 / 70 / 66 mm spacings at 25 / 18.75 / 12.5 /
 9.375 mm: the coarse spacings cannot resolve a transfer length of 60 mm.
 """
 
@@ -39,13 +39,13 @@ CONCRETE = {"model": "concrete", "compressive_strength": 42e6, "fracture_energy"
             "rate_effects": {"compression": False, "tension": False}}
 
 
-def pulled_tie(dx, speed=0.1, every=20):
-    """(elongation, force) rows of the pull and the crack positions along the tie at the end:
-    the local maxima, above a quarter of the largest, of the mean crack opening of each
-    layer of particles across the tie."""
-    case = {"geometry": {"lower": [0, 0, 0], "upper": [HALF_LENGTH, SIDE, SIDE], "spacing": dx},
+def pulled_tie(dx, half_length=HALF_LENGTH, speed=0.1, every=20):
+    """(elongation, force) rows of the pull, the crack positions along the tie at the end (the
+    local maxima, above a quarter of the largest, of the mean crack opening of each layer of
+    particles across the tie), the layers' positions and mean openings, and the simulation."""
+    case = {"geometry": {"lower": [0, 0, 0], "upper": [half_length, SIDE, SIDE], "spacing": dx},
             "material": dict(CONCRETE), "symmetry": {"x": 0.0, "y": 0.0},
-            "reinforcement": [{"start": [0.0, SIDE / 2, SIDE / 2], "end": [HALF_LENGTH, SIDE / 2, SIDE / 2],
+            "reinforcement": [{"start": [0.0, SIDE / 2, SIDE / 2], "end": [half_length, SIDE / 2, SIDE / 2],
                                "diameter": D, "material": dict(STEEL)}],
             "bond": {"law": "fib2010"}, "time": {"end": 1.0, "output_interval": 1.0}}
     sim = Simulation(case)
@@ -65,7 +65,7 @@ def pulled_tie(dx, speed=0.1, every=20):
     layers = np.unique(np.round(p.X[concrete, 0], 9))
     w = np.array([opening[concrete & np.isclose(p.X[:, 0], x)].mean() for x in layers])
     peak = (w > 0.25 * w.max()) & (w >= np.r_[0.0, w[:-1]]) & (w > np.r_[w[1:], 0.0])
-    return np.array(rows), layers[peak], sim
+    return np.array(rows), layers[peak], (layers, w), sim
 
 
 @pytest.fixture(scope="module")
@@ -77,7 +77,7 @@ def test_the_crack_pattern_converges(ties):
     # the same number of cracks at both spacings and mean spacings within 10 % (measured: 4
     # cracks, 62.5 and 59.4 mm, one of them on the mid-length plane). They lie at the low end
     # of the bond theory's l_t to 2 l_t (60-120 mm) and below MC2010's 89-179 mm
-    (_, a, _), (_, b, _) = ties[0.0125], ties[0.009375]
+    (_, a, _, _), (_, b, _, _) = ties[0.0125], ties[0.009375]
     assert a.size >= 3 and a.size == b.size, (a, b)
     sa, sb = np.diff(a).mean(), np.diff(b).mean()
     assert abs(sb / sa - 1) < 0.10, (sa, sb)
@@ -90,7 +90,7 @@ def test_the_member_stiffness_converges(ties):
     # viscosity 0.1 % and hourglass control 1.3 % of the work of the pull)
     levels = np.array([0.3, 0.6, 0.9]) * AS * FY
     elong = {}
-    for dx, (rows, _, _) in ties.items():
+    for dx, (rows, *_) in ties.items():
         rising = np.maximum.accumulate(rows[:, 1])  # the force rings by about 1 kN at cracking
         elong[dx] = np.array([rows[np.argmax(rising >= f), 0] for f in levels])
         assert np.all(elong[dx] < levels * HALF_LENGTH / (ES * AS)), (dx, elong[dx])
