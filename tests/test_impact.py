@@ -132,8 +132,8 @@ def test_particle_sphere_rollers_resist_the_end_rotation(tmp_path):
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason="open: with the bars as bonded truss members and the hourglass control "
                    "the first yield of the bottom bars comes at +15.4 % of 4 M_y / L (103 vs 89 kN; +19.5 % with "
-                   "the particle-sphere contact, +12 % before the truss bars); not yet understood "
-                   "(hourglass stiffness, bond slip or load spread)")
+                   "the particle-sphere contact, +12 % before the truss bars); at 18.75 mm +11.4 % (measured once, "
+                   "10 minutes): the error falls with the spacing, as the beams' ladder does; 12.5 mm not run")
 def test_quasi_static_bending_first_yield_load():
     # acceptance: quasi-static three-point bending (displacement control at 0.1 m/s, about 20
     # beam periods to yield, coarse dx = 25 mm, rates off): the load at which the bottom bars
