@@ -202,7 +202,7 @@ properties:
   reinforcement:
     type: array
     default: []
-    description: "Straight bars embedded in the box: 1-D truss members (uniaxial steel) bonded to the box material by the bond law."
+    description: "Straight bars embedded in the box: 1-D truss members (uniaxial steel) bonded to the box material by the bond law. A bar that ends on a symmetry plane, normal to it, goes on as its mirror image (an oblique one is refused)."
     items:
       type: object
       additionalProperties: false
