@@ -25,7 +25,8 @@ from sphrc.reinforcement import E_EQPS
 from sphrc.simulation import Simulation
 from sphrc.state import S_DAMAGE
 
-pytestmark = pytest.mark.slow  # about 30-60 s
+# all tests on one xdist worker, so that each variant's pull runs once
+pytestmark = [pytest.mark.slow, pytest.mark.xdist_group("reinforced_prism")]  # about 30-60 s
 
 L, B, D, DX = 0.4, 0.1, 0.010, 0.02
 STEEL = {"model": "steel", "density": 7850.0, "youngs_modulus": 2.0e11, "poisson_ratio": 0.3,

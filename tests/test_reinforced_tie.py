@@ -27,7 +27,8 @@ import pytest
 
 from sphrc.simulation import Simulation
 
-pytestmark = pytest.mark.slow  # about a minute
+# both tests on one xdist worker, so that the module fixture runs once
+pytestmark = [pytest.mark.slow, pytest.mark.xdist_group("reinforced_tie")]  # about a minute
 
 HALF_LENGTH, SIDE, D = 0.3, 0.075, 0.016
 AS = np.pi * D ** 2 / 4
