@@ -60,8 +60,7 @@ def pulled_tie(dx, half_length=HALF_LENGTH, speed=0.1, every=20):
         sim.step()
         if sim.step_count % every == 0:
             rows.append((p.u[end, 0], -p.f_rebar[end, 0]))
-    concrete = np.ones(len(p.X), bool)
-    concrete[m.node] = False
+    concrete = sim.assembly.active  # the SPH particles, not the bar nodes
     opening = sim.recorder.crack_opening().max(axis=1)
     layers = np.unique(np.round(p.X[concrete, 0], 9))
     w = np.array([opening[concrete & np.isclose(p.X[:, 0], x)].mean() for x in layers])

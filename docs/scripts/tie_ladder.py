@@ -13,10 +13,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "tests"))
-from test_reinforced_tie import AS, ES, FY, SIDE, pulled_tie  # noqa: E402
+from test_reinforced_tie import AS, CONCRETE, ES, FY, SIDE, pulled_tie  # noqa: E402
 
 from sphrc.config import check_material  # noqa: E402
-from test_reinforced_tie import CONCRETE  # noqa: E402
 
 HALF = 0.6
 concrete = check_material(dict(CONCRETE))
