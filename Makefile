@@ -7,7 +7,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-stamp
 JOBS ?= 2
 
-.PHONY: study validation report test test-quick bench lint clean clean-cache
+.PHONY: study validation validation-fine report test test-quick bench lint clean clean-cache
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -20,6 +20,10 @@ study: $(STAMP)
 
 validation: $(STAMP)
 	$(BIN)/snakemake --profile workflow/profiles/default --configfile config/config.yaml config/validation.yaml
+
+# the validation study's two finest rungs (10 and 7.14 mm), about 2 hours on 2 cores
+validation-fine: $(STAMP)
+	$(BIN)/snakemake --profile workflow/profiles/default --configfile config/config.yaml config/validation.yaml config/validation_fine.yaml --config threads=1
 
 report: $(STAMP)
 	$(BIN)/snakemake --profile workflow/profiles/default --report results/report/report.html

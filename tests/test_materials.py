@@ -421,6 +421,66 @@ def test_an_open_crack_keeps_the_retained_shear_stiffness(beta):
     assert_allclose(float(ds.damage_dissipation[-1]) + stored, work, rtol=0.01)
 
 
+def _open_close_shear(mat, shear_strain, compression=1e-4):
+    """A crack opened past w_u in uniaxial strain (x), closed again to a compressive strain
+    ``compression`` beyond its opening, then sheared in its plane (eps_xy) to
+    ``shear_strain``, back to 0 and to -``shear_strain``; crack band 0.02 m."""
+    rate, open_to = 1e-5, 0.01
+
+    def seg(comp, strain, steps):
+        L = np.zeros((3, 3))
+        L[comp] = L[comp[::-1]] = rate * np.sign(strain)
+        return {"L": L, "duration": abs(strain) / rate, "steps": steps, "stress_free": []}
+
+    return drive(mat, [seg((0, 0), open_to, 2000), seg((0, 0), -(open_to + compression), 2000),
+                       seg((0, 1), shear_strain, 2000), seg((0, 1), -shear_strain, 2000),
+                       seg((0, 1), -shear_strain, 2000)], spacing=0.02)
+
+
+def test_a_closed_crack_slides_by_coulomb_friction():
+    # reference: Coulomb's law on a closed, fully open-then-closed crack pressed by p = -sigma_xx
+    # (uniaxial-strain closure, p = (lam + 2G) 1e-4): the shear across it follows 2 G eps_xy
+    # (stick, full stiffness) up to mu p and stays there while it slides; reversed, it unloads
+    # elastically and slides at -mu p (1e-6 relative: the return is exact). The slip work is
+    # mu p times the engineering slip 2 (|path| - elastic part) (1e-6), and the recorded
+    # dissipation (damage plus plastic, which holds the slip work) equals the stress work of
+    # the whole path less the stored energy (1 %, as the other damage tests)
+    mu, gamma = 0.7, 4e-4
+    mat = concrete(rate_effects=NO_RATE, crack_friction=mu)
+    ds = _open_close_shear(mat, gamma)
+    s, eps = ds.stress.values, ds.strain.values
+    E, nu = mat["youngs_modulus"], mat["poisson_ratio"]
+    G, lam = E / (2 * (1 + nu)), E * nu / ((1 + nu) * (1 - 2 * nu))
+    assert_allclose(ds.damage.values[-1], [1.0, 0.0, 0.0], atol=1e-12)
+    p = (lam + 2 * G) * 1e-4
+    shear = slice(4001, None)
+    assert_allclose(-s[shear, 0, 0], p, rtol=1e-6)
+    tau = mu * p
+    stick = 2 * G * eps[shear, 0, 1]
+    first = slice(4001, 6001)
+    expected = np.minimum(2 * G * eps[first, 0, 1], tau)
+    assert_allclose(s[first, 0, 1], expected, rtol=1e-6, atol=1e-6 * tau)
+    assert_allclose(s[-1, 0, 1], -tau, rtol=1e-6)
+    assert np.all(np.abs(s[shear, 0, 1]) <= tau * (1 + 1e-9))
+    assert np.abs(stick).max() > 3 * tau  # the path slides well beyond the elastic limit
+    slip = 2 * ((gamma - tau / (2 * G)) + (2 * gamma - 2 * tau / (2 * G)))
+    friction = float(ds.plastic_work[-1])
+    assert_allclose(friction, tau * slip, rtol=1e-6)
+    work = sum(np.trapezoid(s[:, a, b], eps[:, a, b]) * (1 if a == b else 2) for a in range(3) for b in range(a, 3))
+    stored = 0.5 * (lam + 2 * G) * 1e-4 ** 2 + tau ** 2 / (2 * G)  # closure and the last shear
+    assert_allclose(float(ds.damage_dissipation[-1]) + friction + stored, work, rtol=0.01)
+
+
+def test_without_friction_a_closed_open_crack_carries_no_shear():
+    # the same path with the default crack_friction = 0: the shear across the closed crack is
+    # the shear retention's (0), exactly as before the friction option (atol 1e-9 of G eps)
+    mat = concrete(rate_effects=NO_RATE)
+    ds = _open_close_shear(mat, 4e-4)
+    G = mat["youngs_modulus"] / (2 * (1 + mat["poisson_ratio"]))
+    assert np.abs(ds.stress.values[4001:, 0, 1]).max() <= 1e-9 * 2 * G * 4e-4
+    assert float(ds.plastic_work[-1]) == 0.0
+
+
 def test_material_point_examples_run_and_hold_their_confinement():
     # every example of examples/material_points validates and runs; the triaxial one holds
     # its lateral stresses at the configured -8.4 MPa at every step (to 1e-9 of the largest

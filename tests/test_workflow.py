@@ -48,6 +48,15 @@ def test_a_study_config_can_switch_the_verification_cases_off(workdir):
     assert not {"prepare_case", "simulate_case", "plot_case"} & set(counts)
 
 
+def test_the_fine_validation_overlay_plans_the_four_series_at_its_two_spacings(workdir):
+    # config/validation_fine.yaml on top of the validation config (`make validation-fine`)
+    out = snakemake("-n", "--cores", "2", "--configfile", "config/config.yaml", "config/validation.yaml",
+                    "config/validation_fine.yaml", cwd=workdir)
+    assert out.returncode == 0, out.stderr
+    assert job_counts(out.stdout + out.stderr)["simulate_impact"] == 8
+    assert "results/validation_fine/runs/Chalmers-20kg/H5m_dx7.14mm.nc" in out.stdout + out.stderr
+
+
 @pytest.mark.parametrize("config, message", [
     ("study: {specimens: [S1616], drop_heights: [-0.3], spacings: [0.025]}",
      "'study.drop_heights.0' = -0.3 is not allowed: must be > 0"),

@@ -28,7 +28,9 @@ in the crack frame with Phi = diag(phi_a), phi_a = sqrt(1 - d_a), the normal par
 the opening strain only (a closed crack, e_a <= 0, carries compression; see _degrade): a fully
 open crack transfers neither normal stress nor the Poisson stress of its own opening, and
 the damage dissipation psi(d_old) - psi(d_new) at fixed strain equals the stress work less
-the stored energy.
+the stored energy. Optionally (``crack_friction`` mu > 0) a closed crack carries the shear it
+lost to damage back by Coulomb friction, up to mu times the compression across it
+(_crack_friction); its slip work counts as plastic work.
 """
 
 import numpy as np
@@ -37,8 +39,8 @@ from .jit import kernel
 from .dif import _cdif, _tdif
 from .linalg3 import _contract, _rotate, _sym_eig, _sym_eigvals
 from .state import (P_ALPHA, P_CAPSCALE, P_CRATE, P_E, P_FC, P_FT, P_G, P_GF, P_HBAND, P_HCAP,
-                    P_K, P_KDP, P_LAM, P_NU, P_SHEAR, P_TRATE, S_CRACKED, S_DAMAGE, S_DIF_C, S_DIF_T, S_EPSP,
-                    S_EVP, S_FRAME, S_KAPPA, S_SEFF, S_WD, S_WP)
+                    P_FRICTION, P_K, P_KDP, P_LAM, P_NU, P_SHEAR, P_TRATE, S_CRACKED, S_DAMAGE, S_DIF_C, S_DIF_T,
+                    S_EPSP, S_EVP, S_FRAME, S_KAPPA, S_SEFF, S_SLIP, S_WD, S_WF, S_WP)
 
 
 @kernel(inline="always")
@@ -204,8 +206,20 @@ def _concrete_update(prm, st, sig, D, Q, rate, dt, out, work):
         phi[a] = np.sqrt(1.0 - st[S_DAMAGE + a])
     # damage dissipation: the strain energy released at fixed strain, psi(d_old) - psi(d_new)
     beta = prm[P_SHEAR]
+    mu = prm[P_FRICTION]
+    slip = st[S_SLIP:S_SLIP + 3]
     st[S_WD] += _degraded_energy(loc, eps, phi_old, lam, G, beta) - _degraded_energy(loc, eps, phi, lam, G, beta)
+    if mu > 0.0:
+        st[S_WD] += _friction_energy(loc, phi_old, beta, G, slip) - _friction_energy(loc, phi, beta, G, slip)
+        eff = work[1]  # the effective shear in the crack frame, before _degrade overwrites it
+        for a in range(3):
+            for b in range(3):
+                eff[a, b] = loc[a, b]
     _degrade(loc, eps, phi, lam, G, beta)
+    if mu > 0.0:
+        wf = _crack_friction(loc, eff, phi, st[S_DAMAGE:S_DAMAGE + 3], beta, mu, G, slip)
+        st[S_WF] += wf
+        st[S_WP] += wf
     _rotate(loc, frame.T, out)  # back to the global frame: frame^T loc frame (a view, no copy)
     # plastic work with the stress the material actually carries (the degraded one)
     st[S_WP] += _contract(out, deps_p)
@@ -258,4 +272,60 @@ def _degraded_energy(loc, eps, phi, lam, G, beta):
                 w += 0.5 * (lam + 2.0 * G) * ga * ga
             else:
                 w += 0.5 * lam * ga * _g(eps[b], phi[b]) + 0.5 * _shear_factor(phi[a], phi[b], beta) * loc[a, b] ** 2 / (2.0 * G)
+    return w
+
+
+@kernel(inline="always")
+def _pair(k):
+    """Crack-frame index pair (a, b) of slip component k: (0, 1), (0, 2), (1, 2)."""
+    return (0, 1) if k == 0 else ((0, 2) if k == 1 else (1, 2))
+
+
+@kernel()
+def _friction_energy(eff, phi, beta, G, slip):
+    """Strain energy of the stick-slip elements, sum_k (1 - f_k) (sigma_eff_ab - 2 G s_k)^2 / 2G
+    with f_k = max(phi_a phi_b, beta) (see _crack_friction)."""
+    w = 0.0
+    for k in range(3):
+        a, b = _pair(k)
+        t = eff[a, b] - 2.0 * G * slip[k]
+        w += (1.0 - _shear_factor(phi[a], phi[b], beta)) * t * t / (2.0 * G)
+    return w
+
+
+@kernel()
+def _crack_friction(loc, eff, phi, damage, beta, mu, G, slip):
+    """Coulomb friction across closed cracks, in place on the degraded crack-frame stress
+    ``loc`` (from _degrade); returns the slip work per unit volume of the step.
+
+    The shear that damage removes, (1 - f) sigma_eff_ab with f = max(phi_a phi_b, beta), comes
+    back through a stick-slip element of stiffness (1 - f) 2G and slip strain s (state):
+
+        t = (1 - f) (sigma_eff_ab - 2 G s),   |t| <= mu p,   p = compression across the cracked
+        plane(s) a, b (largest of -sigma_aa, -sigma_bb over those with d > 0, else 0),
+
+    returned by slip, ds = (t_trial - t) / ((1 - f) 2G), work 2 t ds (sigma_ab and sigma_ba).
+    An open crack (p = 0) carries none of it; a closed, pressed crack sticks (full shear
+    stiffness) until mu p, then slides (Coulomb; e.g. Eurocode 2 EN 1992-1-1 6.2.5)."""
+    w = 0.0
+    for k in range(3):
+        a, b = _pair(k)
+        c = 1.0 - _shear_factor(phi[a], phi[b], beta)
+        if c <= 0.0:
+            continue
+        p = 0.0
+        if damage[a] > 0.0 and -loc[a, a] > p:
+            p = -loc[a, a]
+        if damage[b] > 0.0 and -loc[b, b] > p:
+            p = -loc[b, b]
+        t = c * (eff[a, b] - 2.0 * G * slip[k])
+        limit = mu * p
+        if abs(t) > limit:
+            tn = limit if t > 0.0 else -limit
+            ds = (t - tn) / (2.0 * G * c)
+            slip[k] += ds
+            w += 2.0 * tn * ds
+            t = tn
+        loc[a, b] += t
+        loc[b, a] += t
     return w

@@ -21,6 +21,7 @@ SCALARS = {
     "min_jacobian": ("1", "smallest determinant of the deformation gradient"),
     "plastic_work": ("J", "plastic work of all particles"),
     "damage_dissipation": ("J", "energy dissipated by tensile damage"),
+    "friction_dissipation": ("J", "work of friction on closed cracks (included in plastic_work)"),
     "max_damage": ("1", "largest damage of any particle along any crack normal"),
     "max_crack_opening": ("m", "largest crack opening reached, crack band x crack strain"),
     "open_crack_fraction": ("1", "volume share of the concrete with a stress-free crack (damage 1)"),

@@ -33,6 +33,7 @@ PARAMETERS_CONCRETE = (
     ("P_GF", 1, "fracture energy, N/m"), ("P_CRATE", 1, "1: compressive DIF"),
     ("P_TRATE", 1, "1: tensile DIF"), ("P_HBAND", 1, "crack band width, m"),
     ("P_SHEAR", 1, "shear retention factor of a crack"),
+    ("P_FRICTION", 1, "Coulomb friction coefficient of a closed crack"),
 )
 
 # state columns
@@ -51,6 +52,8 @@ STATE = (
     ("S_FAILED", 1, "1 once the steel has fractured"),
     ("S_WP", 1, "plastic work per unit volume, J/m^3"),
     ("S_WD", 1, "damage dissipation per unit volume, J/m^3"),
+    ("S_SLIP", 3, "frictional slip strain across the cracks, crack-frame pairs (0, 1), (0, 2), (1, 2)"),
+    ("S_WF", 1, "crack-friction work per unit volume (part of S_WP), J/m^3"),
 )
 
 

@@ -115,6 +115,11 @@ properties:
         minimum: 0
         maximum: 1
         description: "Concrete: shear retention factor beta of a crack, the smallest factor on the shear stiffness across it, max(phi_a phi_b, beta) (aggregate interlock; default 0: none)."
+      crack_friction:
+        type: number
+        minimum: 0
+        maximum: 2
+        description: "Concrete: Coulomb friction coefficient mu of a closed crack: the shear a crack loses to damage, (1 - max(phi_a phi_b, beta)) sigma_eff_ab, is carried back by a stick-slip element up to mu times the compression across the crack (default 0: none; 0.7 is Eurocode 2's rough interface, EN 1992-1-1 6.2.5)."
       rate_effects:
         type: object
         additionalProperties: false
