@@ -45,3 +45,23 @@ def test_no_clumping_in_tension(long_vibration):
     # the beam is in real tension: over 100 MPa principal tensile stress
     assert float(ds.max_principal_stress.max()) > 100e6
     assert float(ds.min_pair_distance.min()) > 0.5 * dx
+
+
+
+def test_the_viscous_work_of_the_particles_adds_up_to_the_recorded_viscous_work():
+    # the per-particle map (output field particle_viscous_work) integrates f_av_i . v_i with the
+    # same trapezoid as the history's viscous_work, so their sum is that history's last value
+    # (round-off, 1e-9). Two periods of the vibration above with the default viscosity
+    # (alpha = 1, beta = 2), which dissipates there
+    d, ratio = 0.02, 6
+    T = 1 / timoshenko_free_free_frequency(STEEL["youngs_modulus"], STEEL["poisson_ratio"],
+                                           STEEL["density"], d, d, ratio * d)
+    case, L, speed = beam_case(4, ratio, d, end_periods=2, period=T, speed=2.0, output_per_period=4)
+    case["solver"]["artificial_viscosity"] = {"alpha": 1.0, "beta": 2.0}
+    sim = Simulation(case)
+    excite_first_mode(sim, L, speed)
+    sim.run(progress=False)
+    ds = sim.to_dataset()
+    total = float(ds.viscous_work[-1])
+    assert total < 0.0
+    np.testing.assert_allclose(float(ds.particle_viscous_work.sum()), total, rtol=1e-9)

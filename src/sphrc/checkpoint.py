@@ -21,7 +21,7 @@ from . import __version__
 from .history import SCALARS
 from .output import git_revision
 
-PARTICLE_FIELDS = ("u", "x", "v", "a", "stress", "F", "L", "J", "P", "state", "e_int", "f_hg", "f_av",
+PARTICLE_FIELDS = ("u", "x", "v", "a", "stress", "F", "L", "J", "P", "state", "e_int", "w_av", "f_hg", "f_av",
                    "f_contact", "f_rebar", "bc_velocity")
 HISTORY_LISTS = ("probe_displacement", "probe_velocity", "wall_force", "wall_impulse", "rigid_displacement",
                  "rigid_velocity")

@@ -33,6 +33,7 @@ class Particles:
     P: np.ndarray = field(init=False)  # (N, 3, 3) first Piola-Kirchhoff stress J sigma F^-T, Pa
     state: np.ndarray = field(init=False)  # (N, NSTATE) material state rows, see state.py
     e_int: np.ndarray = field(init=False)  # (N,) internal (stress) work, J
+    w_av: np.ndarray = field(init=False)  # (N,) work of the artificial-viscosity force on the particle, J
     f_hg: np.ndarray = field(init=False)  # (N, 3) hourglass-control force, N
     f_av: np.ndarray = field(init=False)  # (N, 3) artificial-viscosity force, N
     f_contact: np.ndarray = field(init=False)  # (N, 3) contact force, N
@@ -56,6 +57,7 @@ class Particles:
         self.state = np.zeros((n, NSTATE))
         self.state[:, S_FRAME:S_FRAME + 9] = np.eye(3).ravel()
         self.e_int = np.zeros(n)
+        self.w_av = np.zeros(n)
         self.f_hg = np.zeros((n, 3))
         self.f_av = np.zeros((n, 3))
         self.f_contact = np.zeros((n, 3))

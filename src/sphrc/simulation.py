@@ -71,6 +71,8 @@ class Simulation:
         self.wall_force = np.zeros((len(self.rigid), 3))
         self.wall_impulse = np.zeros((len(self.rigid), 3))
         self.f_stress = np.zeros((n, 3))
+        self._av_power_old = np.zeros(n)  # per-particle viscous power at the step's start
+        self._av_power = np.zeros(n)
         self._initial_energy = None  # set by start(), once the initial state is final
 
     def start(self):
@@ -147,6 +149,7 @@ class Simulation:
         tlsph._kick(p.v, p.a, 0.5 * dt, p.bc_mask, p.bc_velocity)
         self._kick_rigid(0.5 * dt)
         p_old = self._power()
+        tlsph._particle_power(p.f_av, p.v, self._av_power_old)
         force_old = self.wall_force.copy()
         tlsph._drift(p.X, p.u, p.x, p.v, dt)
         for body in self.rigid:
@@ -158,6 +161,8 @@ class Simulation:
         dw_bond = self._compute_forces(dt)
         self.wall_impulse += 0.5 * dt * (force_old + self.wall_force)
         dw = 0.5 * dt * (p_old + self._power())
+        tlsph._particle_power(p.f_av, p.v, self._av_power)  # the same trapezoid, per particle
+        p.w_av += 0.5 * dt * (self._av_power_old + self._av_power)
         for k, key in enumerate(("hourglass_work", "viscous_work", "contact_work", "gravity_work",
                                  "boundary_work")):
             self.work[key] += dw[k]

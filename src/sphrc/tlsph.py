@@ -427,6 +427,13 @@ def _drift(X, u, x, v, dt):
 
 
 @kernel(parallel=True)
+def _particle_power(f, v, out):
+    """out_i = f_i . v_i: the power of a force field on each particle."""
+    for i in prange(v.shape[0]):
+        out[i] = f[i, 0] * v[i, 0] + f[i, 1] * v[i, 1] + f[i, 2] * v[i, 2]
+
+
+@kernel(parallel=True)
 def _work_rates(v, a, mass, gravity, f_hg, f_av, f_contact, bc_mask):
     """Power of hourglass, viscous, contact and gravity forces (sum_i f_i . v_i) and of the
     reactions that hold prescribed velocity components (-m_i a_i . v_i over those)."""
