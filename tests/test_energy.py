@@ -49,9 +49,9 @@ def test_no_clumping_in_tension(long_vibration):
 
 
 def test_the_viscous_work_of_the_particles_adds_up_to_the_recorded_viscous_work():
-    # the per-particle map (output field particle_viscous_work) integrates f_av_i . v_i with the
-    # same trapezoid as the history's viscous_work, so their sum is that history's last value
-    # (round-off, 1e-9). Two periods of the vibration above with the default viscosity
+    # the per-particle map (output field particle_viscous_work: half of each viscous pair force's
+    # power to each of its particles) uses the same trapezoid as the history's viscous_work, so
+    # their sum is that history's last value (round-off, 1e-9) and no particle's value is > 0. Two periods of the vibration above with the default viscosity
     # (alpha = 1, beta = 2), which dissipates there
     d, ratio = 0.02, 6
     T = 1 / timoshenko_free_free_frequency(STEEL["youngs_modulus"], STEEL["poisson_ratio"],
@@ -65,3 +65,5 @@ def test_the_viscous_work_of_the_particles_adds_up_to_the_recorded_viscous_work(
     total = float(ds.viscous_work[-1])
     assert total < 0.0
     np.testing.assert_allclose(float(ds.particle_viscous_work.sum()), total, rtol=1e-9)
+    # each particle holds half of its pairs' work, and a viscous pair force never does positive work
+    assert float(ds.particle_viscous_work.max()) <= 0.0

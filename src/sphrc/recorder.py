@@ -97,8 +97,9 @@ class Recorder:
             "equivalent_plastic_strain": _field("particle", eqps, "1", "equivalent plastic strain (steel)"),
             "volumetric_plastic_strain": _field("particle", st[:, S_EVP], "1", "volumetric plastic strain"),
             "strain_rate": _field("particle", st[:, S_RATE], "s-1", "effective strain rate in the last step"),
-            "particle_viscous_work": _field("particle", p.w_av, "J", "work of the artificial-viscosity force on the "
-                                   "particle (negative: dissipated; sums to viscous_work of the modelled part)"),
+            "particle_viscous_work": _field("particle", p.w_av, "J", "the particle's half of the work of its "
+                                   "artificial-viscosity pair forces (<= 0: dissipated; sums to viscous_work of the "
+                                   "modelled part)"),
             "failed": _field("particle", st[:, S_FAILED], "1", "1 where the steel has fractured"),
             **self._member_fields(),
         }

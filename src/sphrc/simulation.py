@@ -149,7 +149,7 @@ class Simulation:
         tlsph._kick(p.v, p.a, 0.5 * dt, p.bc_mask, p.bc_velocity)
         self._kick_rigid(0.5 * dt)
         p_old = self._power()
-        tlsph._particle_power(p.f_av, p.v, self._av_power_old)
+        tlsph._viscous_power(self.assembly.pairs, p.x, p.v, self._pair_c_av, self._av_power_old)
         force_old = self.wall_force.copy()
         tlsph._drift(p.X, p.u, p.x, p.v, dt)
         for body in self.rigid:
@@ -161,7 +161,7 @@ class Simulation:
         dw_bond = self._compute_forces(dt)
         self.wall_impulse += 0.5 * dt * (force_old + self.wall_force)
         dw = 0.5 * dt * (p_old + self._power())
-        tlsph._particle_power(p.f_av, p.v, self._av_power)  # the same trapezoid, per particle
+        tlsph._viscous_power(self.assembly.pairs, p.x, p.v, self._pair_c_av, self._av_power)  # the same trapezoid
         p.w_av += 0.5 * dt * (self._av_power_old + self._av_power)
         for k, key in enumerate(("hourglass_work", "viscous_work", "contact_work", "gravity_work",
                                  "boundary_work")):

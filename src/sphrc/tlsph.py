@@ -426,11 +426,24 @@ def _drift(X, u, x, v, dt):
             x[i, k] = X[i, k] + u[i, k]
 
 
-@kernel(parallel=True)
-def _particle_power(f, v, out):
-    """out_i = f_i . v_i: the power of a force field on each particle."""
-    for i in prange(v.shape[0]):
-        out[i] = f[i, 0] * v[i, 0] + f[i, 1] * v[i, 1] + f[i, 2] * v[i, 2]
+@kernel(parallel=True, fastmath=True)
+def _viscous_power(pairs, x, v, c_av, out):
+    """out_i = 1/2 sum_j c_ij x_ij . (v_i - M v_j): half the power of each viscous pair force
+    (_pair_coefficients) on each of its two particles, so out <= 0 everywhere and sum_i out_i
+    = sum_i f_av_i . v_i (for an image pair, mirrored as in _forces)."""
+    offsets, nbr, mirror, planes, reverse = pairs.offsets, pairs.nbr, pairs.mirror, pairs.planes, pairs.reverse
+    for i in prange(x.shape[0]):
+        w = 0.0
+        for k in range(offsets[i], offsets[i + 1]):
+            j = nbr[k]
+            ca = c_av[k if j >= i else reverse[k]]
+            if ca == 0.0:
+                continue
+            m = mirror[k]
+            x0, x1, x2 = _separation(x, i, j, m, planes)
+            w += ca * (x0 * (v[i, 0] - _sign(m, 0) * v[j, 0]) + x1 * (v[i, 1] - _sign(m, 1) * v[j, 1])
+                       + x2 * (v[i, 2] - _sign(m, 2) * v[j, 2]))
+        out[i] = 0.5 * w
 
 
 @kernel(parallel=True)
