@@ -5,6 +5,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from numpy.testing import assert_allclose
 
 from sphrc.config import load_yaml
 from sphrc.impact import ImpactSimulation, resolve_case_paths
@@ -39,6 +40,16 @@ def test_energy_balance_s1616_1p2m(s1616):
     assert float(np.abs(ds.energy_error).max()) < 3e-4 * e_in
     # the budget is made of real terms: plastic work and damage dissipation both occur
     assert float(ds.plastic_work[-1]) > 0 and float(ds.damage_dissipation[-1]) > 0
+
+
+def test_the_viscous_work_map_of_a_quarter_model_adds_up(s1616):
+    # the per-particle viscous work (pair halves, image pairs across the symmetry planes
+    # included) sums to the modelled quarter's viscous work: the history is the whole beam's,
+    # whole_beam_factor (4) times it (round-off, 1e-9); no particle gains energy from it
+    sim, ds = s1616
+    per_particle = ds.particle_viscous_work.values
+    assert_allclose(ds.attrs["whole_beam_factor"] * per_particle.sum(), float(ds.viscous_work[-1]), rtol=1e-9)
+    assert per_particle.max() <= 0.0 and per_particle.sum() < 0.0
 
 
 def test_peak_displacement_reported_with_rigid_plastic_estimate(s1616):
