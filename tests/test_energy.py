@@ -50,8 +50,9 @@ def test_no_clumping_in_tension(long_vibration):
 
 def test_the_viscous_work_of_the_particles_adds_up_to_the_recorded_viscous_work():
     # the per-particle map (output field particle_viscous_work: half of each viscous pair force's
-    # power to each of its particles) uses the same trapezoid as the history's viscous_work, so
-    # their sum is that history's last value (round-off, 1e-9) and no particle's value is > 0. Two periods of the vibration above with the default viscosity
+    # power to each of its particles) sums to the history's viscous_work within 1 %: the map
+    # takes the power at each force evaluation, the energy balance the trapezoid of the step's
+    # two (measured 0.2 %); no particle's value is > 0. Two periods of the vibration above with the default viscosity
     # (alpha = 1, beta = 2), which dissipates there
     d, ratio = 0.02, 6
     T = 1 / timoshenko_free_free_frequency(STEEL["youngs_modulus"], STEEL["poisson_ratio"],
@@ -64,6 +65,6 @@ def test_the_viscous_work_of_the_particles_adds_up_to_the_recorded_viscous_work(
     ds = sim.to_dataset()
     total = float(ds.viscous_work[-1])
     assert total < 0.0
-    np.testing.assert_allclose(float(ds.particle_viscous_work.sum()), total, rtol=1e-9)
+    np.testing.assert_allclose(float(ds.particle_viscous_work.sum()), total, rtol=0.01)
     # each particle holds half of its pairs' work, and a viscous pair force never does positive work
     assert float(ds.particle_viscous_work.max()) <= 0.0

@@ -99,7 +99,7 @@ class Recorder:
             "strain_rate": _field("particle", st[:, S_RATE], "s-1", "effective strain rate in the last step"),
             "particle_viscous_work": _field("particle", p.w_av, "J", "the particle's half of the work of its "
                                    "artificial-viscosity pair forces (<= 0: dissipated; sums to viscous_work of the "
-                                   "modelled part)"),
+                                   "modelled part within the time integration, about 1 %)"),
             "failed": _field("particle", st[:, S_FAILED], "1", "1 where the steel has fractured"),
             **self._member_fields(),
         }

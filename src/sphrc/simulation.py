@@ -71,8 +71,7 @@ class Simulation:
         self.wall_force = np.zeros((len(self.rigid), 3))
         self.wall_impulse = np.zeros((len(self.rigid), 3))
         self.f_stress = np.zeros((n, 3))
-        self._av_power_old = np.zeros(n)  # per-particle viscous power at the step's start
-        self._av_power = np.zeros(n)
+        self._av_power = np.zeros(n)  # per-particle viscous power of the last force evaluation
         self._initial_energy = None  # set by start(), once the initial state is final
 
     def start(self):
@@ -120,8 +119,8 @@ class Simulation:
         tlsph._pair_coefficients(m.pairs, p.x, p.v, p.mass, p.vol, p.rho0, p.J, p.F, el.E, el.c, self.h,
                                  self.case["solver"]["hourglass_coefficient"], hg_scale, av_alpha, av_beta,
                                  self._pair_c_hg, self._pair_c_av)
-        tlsph._forces(m.pairs, p.x, p.vol, p.P, m.Gsum, self._pair_c_hg, self._pair_c_av, self.f_stress, p.f_hg,
-                      p.f_av)
+        tlsph._forces(m.pairs, p.x, p.v, p.vol, p.P, m.Gsum, self._pair_c_hg, self._pair_c_av, self.f_stress, p.f_hg,
+                      p.f_av, self._av_power)
 
     def _power(self):
         """Power of each recorded work; moving rigid bodies add the contact reaction and gravity
@@ -149,7 +148,6 @@ class Simulation:
         tlsph._kick(p.v, p.a, 0.5 * dt, p.bc_mask, p.bc_velocity)
         self._kick_rigid(0.5 * dt)
         p_old = self._power()
-        tlsph._viscous_power(self.assembly.pairs, p.x, p.v, self._pair_c_av, self._av_power_old)
         force_old = self.wall_force.copy()
         tlsph._drift(p.X, p.u, p.x, p.v, dt)
         for body in self.rigid:
@@ -161,8 +159,7 @@ class Simulation:
         dw_bond = self._compute_forces(dt)
         self.wall_impulse += 0.5 * dt * (force_old + self.wall_force)
         dw = 0.5 * dt * (p_old + self._power())
-        tlsph._viscous_power(self.assembly.pairs, p.x, p.v, self._pair_c_av, self._av_power)  # the same trapezoid
-        p.w_av += 0.5 * dt * (self._av_power_old + self._av_power)
+        p.w_av += dt * self._av_power  # per particle at the force evaluation (the totals: trapezoid)
         for k, key in enumerate(("hourglass_work", "viscous_work", "contact_work", "gravity_work",
                                  "boundary_work")):
             self.work[key] += dw[k]

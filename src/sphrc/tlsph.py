@@ -350,9 +350,11 @@ def _pair_coefficients(pairs, x, v, mass, vol, rho0, J, F, E, c, h, alpha_hg, hg
 
 
 @kernel(parallel=True, fastmath=True)
-def _forces(pairs, x, vol, P, Gsum, c_hg, c_av, f_stress, f_hg, f_av):
+def _forces(pairs, x, v, vol, P, Gsum, c_hg, c_av, f_stress, f_hg, f_av, p_av):
     """Pair forces on every particle: the stress divergence, and the hourglass and viscous
-    forces c x_ij of _pair_coefficients (of the pair itself if j >= i, else of its reverse)."""
+    forces c x_ij of _pair_coefficients (of the pair itself if j >= i, else of its reverse);
+    p_av_i = 1/2 sum_j c_ij x_ij . (v_i - M v_j), the particle's half of the power of its
+    viscous pair forces (<= 0; sum_i p_av_i = sum_i f_av_i . v_i)."""
     offsets, nbr, mirror, planes, reverse, Grev = pairs.offsets, pairs.nbr, pairs.mirror, pairs.planes, pairs.reverse, pairs.Grev
     n = x.shape[0]
     for i in prange(n):
@@ -361,6 +363,7 @@ def _forces(pairs, x, vol, P, Gsum, c_hg, c_av, f_stress, f_hg, f_av):
         fs2 = vol[i] * (P[i, 2, 0] * Gsum[i, 0] + P[i, 2, 1] * Gsum[i, 1] + P[i, 2, 2] * Gsum[i, 2])
         fh0 = fh1 = fh2 = 0.0
         fa0 = fa1 = fa2 = 0.0
+        pa = 0.0
         for k in range(offsets[i], offsets[i + 1]):
             j = nbr[k]
             m = mirror[k]
@@ -386,6 +389,9 @@ def _forces(pairs, x, vol, P, Gsum, c_hg, c_av, f_stress, f_hg, f_av):
             fa0 += ca * x0
             fa1 += ca * x1
             fa2 += ca * x2
+            if ca != 0.0:
+                pa += ca * (x0 * (v[i, 0] - s0 * v[j, 0]) + x1 * (v[i, 1] - s1 * v[j, 1]) + x2 * (v[i, 2] - s2 * v[j, 2]))
+        p_av[i] = 0.5 * pa
         f_stress[i, 0] = fs0
         f_stress[i, 1] = fs1
         f_stress[i, 2] = fs2
@@ -424,26 +430,6 @@ def _drift(X, u, x, v, dt):
         for k in range(3):
             u[i, k] += dt * v[i, k]
             x[i, k] = X[i, k] + u[i, k]
-
-
-@kernel(parallel=True, fastmath=True)
-def _viscous_power(pairs, x, v, c_av, out):
-    """out_i = 1/2 sum_j c_ij x_ij . (v_i - M v_j): half the power of each viscous pair force
-    (_pair_coefficients) on each of its two particles, so out <= 0 everywhere and sum_i out_i
-    = sum_i f_av_i . v_i (for an image pair, mirrored as in _forces)."""
-    offsets, nbr, mirror, planes, reverse = pairs.offsets, pairs.nbr, pairs.mirror, pairs.planes, pairs.reverse
-    for i in prange(x.shape[0]):
-        w = 0.0
-        for k in range(offsets[i], offsets[i + 1]):
-            j = nbr[k]
-            ca = c_av[k if j >= i else reverse[k]]
-            if ca == 0.0:
-                continue
-            m = mirror[k]
-            x0, x1, x2 = _separation(x, i, j, m, planes)
-            w += ca * (x0 * (v[i, 0] - _sign(m, 0) * v[j, 0]) + x1 * (v[i, 1] - _sign(m, 1) * v[j, 1])
-                       + x2 * (v[i, 2] - _sign(m, 2) * v[j, 2]))
-        out[i] = 0.5 * w
 
 
 @kernel(parallel=True)
