@@ -22,6 +22,9 @@ def impact_case(**over):
     return case
 
 
+ON_S1616_WORKER = pytest.mark.xdist_group("s1616")  # its tests on one worker: the fixture runs once
+
+
 @pytest.fixture(scope="module")
 def s1616():
     # the example case up to just past its peak (16.4 ms at this spacing) instead of 30 ms
@@ -30,6 +33,7 @@ def s1616():
     return sim, sim.to_dataset()
 
 
+@ON_S1616_WORKER
 def test_energy_balance_s1616_1p2m(s1616):
     # acceptance: the energy balance error stays under 5 % of the input energy (the striker's
     # kinetic energy plus the work of gravity)
@@ -42,6 +46,7 @@ def test_energy_balance_s1616_1p2m(s1616):
     assert float(ds.plastic_work[-1]) > 0 and float(ds.damage_dissipation[-1]) > 0
 
 
+@ON_S1616_WORKER
 def test_the_viscous_work_map_of_a_quarter_model_adds_up(s1616):
     # the per-particle viscous work (pair halves, image pairs across the symmetry planes
     # included) sums to the modelled quarter's viscous work: the history is the whole beam's,
@@ -53,6 +58,7 @@ def test_the_viscous_work_map_of_a_quarter_model_adds_up(s1616):
     assert per_particle.max() <= 0.0 and per_particle.sum() < 0.0
 
 
+@ON_S1616_WORKER
 def test_peak_displacement_reported_with_rigid_plastic_estimate(s1616):
     # acceptance: the run completes; the peak mid-span deflection is finite and positive and is
     # reported beside the rigid-plastic estimate m g H / (4 M_p / L) from the section analysis.
@@ -66,6 +72,7 @@ def test_peak_displacement_reported_with_rigid_plastic_estimate(s1616):
     assert ds.snapshot.size == 3 and ds.snapshot_damage.shape[1] == sim.particles.n
 
 
+@ON_S1616_WORKER
 def test_impulse_equals_striker_momentum_change(s1616):
     # acceptance: int F dt = momentum change of the striker (with gravity), whole beam, 1 %
     sim, ds = s1616
