@@ -21,7 +21,7 @@ study: $(STAMP)
 validation: $(STAMP)
 	$(BIN)/snakemake --profile workflow/profiles/default --configfile config/config.yaml config/validation.yaml
 
-# the validation study's two finest rungs (10 and 7.14 mm), about 2 hours on 2 cores
+# the validation study's two finest rungs (10 and 7.14 mm), about 1.5 hours on 2 cores
 validation-fine: $(STAMP)
 	$(BIN)/snakemake --profile workflow/profiles/default --configfile config/config.yaml config/validation.yaml config/validation_fine.yaml --config threads=1
 
