@@ -52,7 +52,7 @@ def test_the_viscous_work_of_the_particles_adds_up_to_the_recorded_viscous_work(
     # the per-particle map (output field particle_viscous_work: half of each viscous pair force's
     # power to each of its particles) sums to the history's viscous_work within 1 %: the map
     # takes the power at each force evaluation, the energy balance the trapezoid of the step's
-    # two (measured 0.2 %); no particle's value is > 0. Two periods of the vibration above with the default viscosity
+    # two (measured 0.2 %); no particle's value is > 0. Two periods of the vibration above with the paper's viscosity
     # (alpha = 1, beta = 2), which dissipates there
     d, ratio = 0.02, 6
     T = 1 / timoshenko_free_free_frequency(STEEL["youngs_modulus"], STEEL["poisson_ratio"],

@@ -293,10 +293,10 @@ properties:
         type: object
         default: {}
         additionalProperties: false
-        description: Monaghan artificial viscosity (Liu & Liu 2003, ch. 4).
+        description: Monaghan artificial viscosity (Liu & Liu 2003, ch. 4), acting on approaching pairs only.
         properties:
-          alpha: {type: number, minimum: 0, default: 1.0, description: "Linear (bulk) coefficient."}
-          beta: {type: number, minimum: 0, default: 2.0, description: "Quadratic (von Neumann-Richtmyer) coefficient."}
+          alpha: {type: number, minimum: 0, default: 0.3, description: "Linear coefficient. Its continuum equivalent is a viscosity eta = rho alpha c h / 10 with bulk viscosity 5 eta / 3 (tests/test_viscosity.py); 0.3 at h = 1.2 dx gives the bulk viscosity 0.06 rho c dx that explicit FE codes apply by default (Abaqus b1, LS-DYNA Q2), about 6 % of critical damping in the highest mode: a low-speed impact has no shocks, so the viscosity only damps particle-scale ringing (docs/method.md). The paper's value is 1."}
+          beta: {type: number, minimum: 0, default: 2.0, description: "Quadratic (von Neumann-Richtmyer) coefficient, for shocks; at 5-10 m/s it changes nothing measurable (docs/results.md)."}
   time:
     type: object
     description: Simulated time span and output.
