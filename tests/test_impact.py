@@ -9,6 +9,7 @@ from numpy.testing import assert_allclose
 
 from sphrc.config import load_yaml
 from sphrc.impact import ImpactSimulation, resolve_case_paths
+from sphrc.rebar import bar_section
 
 pytestmark = pytest.mark.slow  # drop-weight runs of S1616 (minutes)
 
@@ -83,12 +84,15 @@ def test_impulse_equals_striker_momentum_change(s1616):
     assert abs(impulse / change - 1) < 0.01
 
 
-def elastic_materials(tmp_path):
+def elastic_materials(tmp_path, bars_as_concrete=False):
+    """Elastic concrete and steel (the bars' E and nu, or with ``bars_as_concrete`` the
+    concrete's, so that the beam is a plain elastic prism), bonded elastically."""
     mats = load_yaml(ROOT / "resources" / "materials.yaml")["materials"]
     out = {"concrete": {"model": "elastic", "density": 2400.0, "youngs_modulus": 30.46e9, "poisson_ratio": 0.2}}
     for name, m in mats.items():
         if m["model"] == "steel":
-            out[name] = {k: m[k] for k in ("density", "youngs_modulus", "poisson_ratio")}
+            out[name] = dict(out["concrete"]) if bars_as_concrete else {k: m[k] for k in ("density", "youngs_modulus",
+                                                                                          "poisson_ratio")}
     f = tmp_path / "elastic.yaml"
     # an elastic "concrete" has no strength for the fib bond law: bond the bars elastically
     f.write_text(yaml.safe_dump({"materials": out, "bond": {"law": "elastic"}}))
@@ -110,12 +114,15 @@ def test_quarter_and_full_models_agree(tmp_path):
     assert abs(peaks["quarter"] / peaks["full"] - 1) < 0.03
 
 
-def pressed_beam_stiffness(tmp_path, surface):
+def pressed_beam_stiffness(tmp_path, surface, bars_as_concrete=False):
     """Mid-span load over mid-height deflection (relative to the support) of the elastic S1616
     beam pressed slowly (0.02 m/s to 0.5 mm, about five beam periods; fitted over the second
-    half), and the Timoshenko stiffness 1 / (L^3 / (48 E I) + L / (4 k G A)), k = 5/6."""
+    half), and the Timoshenko stiffness 1 / (L^3 / (48 E I) + L / (4 k G A)), k = 5/6, of the
+    gross section and of the transformed one, I + sum (n - 1) A_s y^2 over the longitudinal
+    bars (perfect bond, the stirrups left out)."""
     v, end = 0.02, 0.025
-    case = impact_case(materials=str(elastic_materials(tmp_path)), loading="displacement_control",
+    materials = elastic_materials(tmp_path, bars_as_concrete)
+    case = impact_case(materials=str(materials), loading="displacement_control",
                        loading_velocity=v, gap=0.0, gravity=[0.0, 0.0, 0.0], snapshots=[], rate_effects=False,
                        time={"end": end, "output_interval": 2.5e-4}, solver={"contact_surface": surface})
     case.pop("drop_height")
@@ -125,39 +132,62 @@ def pressed_beam_stiffness(tmp_path, surface):
     late = ds.time.values > end / 2
     k = np.polyfit(ds.midspan_deflection_mid_height.values[late], ds.impact_force.values[late], 1)[0]
     L, b, h = sim.spec["span"], sim.spec["width"], sim.spec["depth"]
-    E, nu = 30.46e9, 0.2  # elastic_materials
-    return k, 1 / (L ** 3 / (48 * E * b * h ** 3 / 12) + L / (4 * 5 / 6 * E / (2 * (1 + nu)) * b * h))
+    mats = load_yaml(materials)["materials"]
+    E, nu = mats["concrete"]["youngs_modulus"], mats["concrete"]["poisson_ratio"]
+    bars = 0.0
+    for n, layer in enumerate(sim.spec["longitudinal_bars"]):
+        depth = layer["axis_depth"] if layer["face"] == "top" else h - layer["axis_depth"]
+        ratio = mats[layer.get("material", layer.get("size"))]["youngs_modulus"] / E
+        bars += (ratio - 1) * layer["count"] * bar_section(layer, f"longitudinal_bars.{n}")[2] * (depth - h / 2) ** 2
+
+    def timoshenko(inertia):
+        return 1 / (L ** 3 / (48 * E * inertia) + L / (4 * 5 / 6 * E / (2 * (1 + nu)) * b * h))
+
+    return k, timoshenko(b * h ** 3 / 12), timoshenko(b * h ** 3 / 12 + bars)
 
 
 @pytest.mark.slow
 def test_elastic_beam_on_rollers_has_the_simply_supported_stiffness(tmp_path):
-    # reference: the Timoshenko stiffness of the simply supported beam (pressed_beam_stiffness).
-    # Tolerance 5 %: the load spreads over the striker's patch and the fit averages the beam's
-    # vibration. Measured -3.2 % with the face contact (the default).
-    k, k_timoshenko = pressed_beam_stiffness(tmp_path, "faces")
-    assert abs(k / k_timoshenko - 1) < 0.05
+    # reference: the Timoshenko stiffness of the simply supported plain beam (the bars given
+    # the concrete's E, so the gross section is exact). Tolerance 5 %: the load spreads over the
+    # striker's patch, the support sits on the discrete face and the fit averages the beam's
+    # vibration. Measured -4.2 % (face contact, the default)
+    k, k_gross, _ = pressed_beam_stiffness(tmp_path, "faces", bars_as_concrete=True)
+    assert abs(k / k_gross - 1) < 0.05
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(strict=True, reason="open: the steel bars add 5 % to the elastic beam's stiffness (-9.0 % on "
+                   "the gross section, -4.2 % with bars of concrete) where the transformed section adds 15 %: "
+                   "-21 % on it. Before the hold-down kept its play the beam measured -3.2 % on the gross section "
+                   "and passed a test against that reference, which ignored the bars")
+def test_reinforced_elastic_beam_has_the_transformed_section_stiffness(tmp_path):
+    # reference: the Timoshenko stiffness of the transformed section (the four D16 bars with
+    # n = E_s / E_c = 6.6 add 15 % to the gross section's). Tolerance 5 %, as above
+    k, _, k_transformed = pressed_beam_stiffness(tmp_path, "faces")
+    assert abs(k / k_transformed - 1) < 0.05
 
 
 @pytest.mark.slow
 def test_particle_sphere_rollers_resist_the_end_rotation(tmp_path):
     # the particle-sphere contact's artefact, shown so that the docs' claim is checked: a roller
     # between two particle columns touches both (so does the hold-down roller), a couple one
-    # spacing wide that resists the end rotation. The same beam is more than 15 % stiffer than
-    # the simply supported one (measured +28 %); the face contact is within 5 % (test above)
-    k, k_timoshenko = pressed_beam_stiffness(tmp_path, "particles")
-    assert k / k_timoshenko > 1.15
+    # spacing wide that resists the end rotation. The reinforced beam is more than 15 % stiffer
+    # than the simply supported gross section (measured +28 %); with face contact it is 9 % softer
+    k, k_gross, _ = pressed_beam_stiffness(tmp_path, "particles")
+    assert k / k_gross > 1.15
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="open: with the bars as bonded truss members and the hourglass control "
-                   "the first yield of the bottom bars comes at +15.4 % of 4 M_y / L (103 vs 89 kN; +19.5 % with "
-                   "the particle-sphere contact, +12 % before the truss bars); at 18.75 mm +11.4 % (measured once, "
-                   "10 minutes): the error falls with the spacing, as the beams' ladder does; 12.5 mm not run")
 def test_quasi_static_bending_first_yield_load():
     # acceptance: quasi-static three-point bending (displacement control at 0.1 m/s, about 20
-    # beam periods to yield, coarse dx = 25 mm, rates off): the load at which the bottom bars
-    # first yield lies within 15 % of the section analysis, P_y = 4 M_y / L. Measured +12 %:
-    # the striker spreads the load over its contact patch, which lowers the peak moment.
+    # beam periods to yield, dx = 25 mm, rates off): the load at which the bottom bars first
+    # yield lies within 15 % of the section analysis, P_y = 4 M_y / L. The load is the striker
+    # force averaged over the last millisecond before yield (a third of a beam period; the
+    # contact force rings at particle scale, 1 % of P_y). Measured +6.9 % (+5.5 % at the yield
+    # step itself; +7.6 % at 18.75 mm, 0.4 m/s with a smooth start). Before the rollers kept the
+    # continuum geometry (impact._place) they squeezed the beam end as it slid: +15.4 % at
+    # 25 mm, the hold-down roller pressing with 1.5 P
     from sphrc.reinforcement import E_EQPS
     from sphrc.specimen import BAR_KIND
 
@@ -169,27 +199,45 @@ def test_quasi_static_bending_first_yield_load():
     sim = ImpactSimulation(case)
     bottom = [k for k, b in enumerate(sim.model.bars) if b["kind"] == BAR_KIND and b["name"].startswith("bottom")]
     in_bottom_bars = np.isin(sim.members.elem_line, bottom)
-    load = None
+    times, loads = [], []
     while sim.time < case["time"]["end"]:
         sim.step()
+        times.append(sim.time)
+        loads.append(-sim.factor * sim.wall_force[0][2])
         if sim.members.elem_state[in_bottom_bars, E_EQPS].max() > 0:
-            load = -sim.factor * sim.wall_force[0][2]
             break
-    assert load is not None, "the bottom bars did not yield within 16 mm"
+    else:
+        raise AssertionError("the bottom bars did not yield within 16 mm")
+    times, loads = np.array(times), np.array(loads)
+    load = loads[times > times[-1] - 1e-3].mean()
     p_y = 4 * sim.estimate["M_y"] / sim.spec["span"]
     assert abs(load / p_y - 1) < 0.15
 
 
 @pytest.mark.parametrize("surface", ["particles", "faces"])
 def test_rigid_bodies_rest_on_the_discrete_surface(surface):
-    # the striker starts exactly `gap` above the nearest contact points and the rollers touch
-    # them: particle spheres of radius dx/2 (they sit half a spacing off the symmetry lines, so
-    # the continuum geometry would leave 12.5 mm and 2 mm gaps at dx = 25 mm) or the face
-    # points (radius 0, an eighth of a spacing off those lines); tolerance round-off
+    # the striker starts exactly `gap` above the nearest contact points and the support
+    # roller touches them: particle spheres of radius dx/2 (they sit half a spacing off the
+    # symmetry lines, so the continuum geometry would leave 12.5 mm and 2 mm gaps at dx =
+    # 25 mm) or the face points (radius 0, an eighth of a spacing off those lines). On face
+    # points the hold-down roller keeps 2 g from them, g = R - sqrt(R^2 - a^2) the height of
+    # the support's crest over its nearest points a off its line (0.2 mm): a point riding over
+    # that crest then just reaches the hold-down's (impact._place). Tolerance round-off
     sim = ImpactSimulation(impact_case(gap=0.002, solver={"contact_surface": surface}))
     X, rp = sim.assembly.contact.X, sim.assembly.contact.radius
-    striker, support = sim.rigid[0], sim.rigid[1]
+    striker, support, hold_down = sim.rigid[0], sim.rigid[1], sim.rigid[2]
     assert np.linalg.norm(X - striker.center, axis=1).min() - (striker.radius + rp) == pytest.approx(0.002, abs=1e-12)
-    d = X - support.point
-    d[:, 1] = 0.0  # the roller's axis is along y
-    assert np.linalg.norm(d, axis=1).min() - (support.radius + rp) == pytest.approx(0.0, abs=1e-12)
+    gaps = []
+    for roller in (support, hold_down):
+        d = X - roller.point
+        d[:, 1] = 0.0  # the roller's axis is along y
+        gaps.append(np.linalg.norm(d, axis=1).min() - (roller.radius + rp))
+    R, a = support.radius + rp, np.abs(X[:, 0] - support.point[0]).min()
+    g = R - np.sqrt(R ** 2 - a ** 2)
+    assert gaps[0] == pytest.approx(0.0, abs=1e-12)
+    assert gaps[1] == pytest.approx(0.0 if surface == "particles" else 2 * g, abs=1e-12)
+    if surface == "faces":
+        assert 0.9 * sim.case["spacing"] / 8 < a <= sim.case["spacing"] / 8 + 1e-12
+        # the crest about g above the face plane (5 %: the top face's points are not placed exactly like
+        # the bottom's; measured +1.6 %)
+        assert hold_down.point[2] - hold_down.radius - sim.spec["depth"] == pytest.approx(g, rel=0.05)

@@ -136,8 +136,10 @@ class ImpactSimulation(Simulation):
         lo, hi = model_box(spec, c["model"])
         assembly = assemble(particles, model.materials, model.planes, rigid, probes, c["solver"], c["gravity"],
                             (lo, *lattice_cells(lo, hi, dx)), model.reinforcement_lines(), bond)
+        faces = c["solver"]["contact_surface"] == "faces"
         for body in rigid:  # rest every body on the discrete surface (see _place)
-            _place(body, assembly.contact.X, assembly.contact.radius, c["gap"] if body.moving else 0.0)
+            _place(body, assembly.contact.X, assembly.contact.radius, c["gap"] if body.moving else 0.0,
+                   play=faces and body.name.startswith("hold-down"))
         super().__init__(c, assembly)
         inelastic = [m["model"] for m in model.materials] == ["concrete"] + ["steel"] * (len(model.materials) - 1)
         self.estimate = (rigid_plastic_estimate(spec, materials, c.get("drop_height", 0.0), float(np.linalg.norm(c["gravity"])))
@@ -220,16 +222,27 @@ class ImpactSimulation(Simulation):
         return ds
 
 
-def _place(body, X, rp, clearance):
+def _place(body, X, rp, clearance, play=False):
     """Shift a rigid sphere or cylinder along z until its smallest distance to the contact
     points X (spheres of radius rp) is ``clearance``. Particles sit half a spacing off the
     symmetry lines, so a body placed by the continuum geometry would leave a gap of up to
-    dx^2 / (8 (R + rp)) to the nearest particles (2 mm for a 25 mm roller at dx = 25 mm)."""
+    dx^2 / (8 (R + rp)) to the nearest particles (2 mm for a 25 mm roller at dx = 25 mm).
+
+    A roller touching the nearest points a off its line has its crest g = R + rp -
+    sqrt((R + rp)^2 - a^2) inside the discrete face (0.2 mm for face points, a = dx/8, at
+    dx = 25 mm), a bump the beam rises over as its face slides across the roller. With
+    ``play`` (a hold-down roller on face points) the body keeps 2 g from the nearest points, its crest g
+    beyond the face: a point riding over the support's crest then just reaches the
+    hold-down's. Without it the two rollers squeezed the sliding beam end (in the
+    quasi-static bending test the hold-down pressed with 1.5 times the load)."""
     p = body.center if hasattr(body, "center") else body.point
     d = X - p
     if hasattr(body, "axis"):
         d -= np.outer(d @ body.axis, body.axis)
     lateral = np.hypot(d[:, 0], d[:, 1]) if not hasattr(body, "axis") else np.abs(d[:, 0])
+    if play:
+        a = lateral[lateral < body.radius + rp].min()
+        clearance += 2 * (body.radius + rp - np.sqrt((body.radius + rp) ** 2 - a ** 2))
     reach = body.radius + rp + clearance
     near = lateral < reach
     # the z at which each near particle is exactly ``reach`` away; above (below) the beam

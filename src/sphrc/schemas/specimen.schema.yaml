@@ -51,7 +51,7 @@ properties:
     description: Rigid roller supports at x = +-span/2 under the beam.
     properties:
       radius: {type: number, exclusiveMinimum: 0, default: 0.025, description: "Radius of the rigid support cylinders, m."}
-      uplift_restraint: {type: boolean, default: true, description: "A second cylinder on the top face holds the beam down."}
+      uplift_restraint: {type: boolean, default: true, description: "A second cylinder on the top face holds the beam down. With face contact it keeps a play of twice the height of the support crest over its nearest face points (0.4 mm at dx = 25 mm, 0.06 mm at 10 mm), so that the two rollers do not squeeze a beam end sliding over them (impact._place)."}
       friction: {type: number, minimum: 0, default: 0.0, description: "Coulomb friction coefficient of the supports."}
   striker:
     type: object
