@@ -231,9 +231,9 @@ def _place(body, X, rp, clearance, play=False):
     A roller touching the nearest points a off its line has its crest g = R + rp -
     sqrt((R + rp)^2 - a^2) inside the discrete face (0.2 mm for face points, a = dx/8, at
     dx = 25 mm), a bump the beam rises over as its face slides across the roller. With
-    ``play`` (a hold-down roller on face points) the body keeps 2 g from the nearest points, its crest g
-    beyond the face: a point riding over the support's crest then just reaches the
-    hold-down's. Without it the two rollers squeezed the sliding beam end (in the
+    ``play`` (a hold-down roller on face points) the body keeps 2 g from the nearest points,
+    its crest g beyond the face: a point riding over the support's crest then just reaches
+    the hold-down's. Without it the two rollers squeezed the sliding beam end (in the
     quasi-static bending test the hold-down pressed with 1.5 times the load)."""
     p = body.center if hasattr(body, "center") else body.point
     d = X - p
