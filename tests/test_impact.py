@@ -184,10 +184,9 @@ def test_quasi_static_bending_first_yield_load():
     # beam periods to yield, dx = 25 mm, rates off): the load at which the bottom bars first
     # yield lies within 15 % of the section analysis, P_y = 4 M_y / L. The load is the striker
     # force averaged over the last millisecond before yield (a third of a beam period; the
-    # contact force rings at particle scale, 1 % of P_y). Measured +6.9 % (+5.5 % at the yield
-    # step itself; +7.6 % at 18.75 mm, 0.4 m/s with a smooth start). Before the rollers kept the
-    # continuum geometry (impact._place) they squeezed the beam end as it slid: +15.4 % at
-    # 25 mm, the hold-down roller pressing with 1.5 P
+    # contact force rings at particle scale, 1 % of P_y). Measured +10.7 % (+11.8 % at the yield
+    # step itself). Before the hold-down roller kept its play (impact._place) the two rollers
+    # squeezed the beam end as it slid: +15.4 %, the hold-down pressing with 1.5 P
     from sphrc.reinforcement import E_EQPS
     from sphrc.specimen import BAR_KIND
 
