@@ -151,19 +151,17 @@ def test_elastic_beam_on_rollers_has_the_simply_supported_stiffness(tmp_path):
     # reference: the Timoshenko stiffness of the simply supported plain beam (the bars given
     # the concrete's E, so the gross section is exact). Tolerance 5 %: the load spreads over the
     # striker's patch, the support sits on the discrete face and the fit averages the beam's
-    # vibration. Measured -4.2 % (face contact, the default)
+    # vibration. Measured -1.6 % (face contact, the default)
     k, k_gross, _ = pressed_beam_stiffness(tmp_path, "faces", bars_as_concrete=True)
     assert abs(k / k_gross - 1) < 0.05
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="open: the steel bars add 5 % to the elastic beam's stiffness (-9.0 % on "
-                   "the gross section, -4.2 % with bars of concrete) where the transformed section adds 15 %: "
-                   "-21 % on it. Before the hold-down kept its play the beam measured -3.2 % on the gross section "
-                   "and passed a test against that reference, which ignored the bars")
 def test_reinforced_elastic_beam_has_the_transformed_section_stiffness(tmp_path):
     # reference: the Timoshenko stiffness of the transformed section (the four D16 bars with
-    # n = E_s / E_c = 6.6 add 15 % to the gross section's). Tolerance 5 %, as above
+    # n = E_s / E_c = 6.6 add 15 % to the gross section's). Tolerance 5 %, as above. Measured
+    # -1.9 %. (It read -21 % while bars of an `elastic` material yielded at zero stress: see
+    # test_reinforcement.py::test_a_bar_of_an_elastic_material_stays_elastic)
     k, _, k_transformed = pressed_beam_stiffness(tmp_path, "faces")
     assert abs(k / k_transformed - 1) < 0.05
 
@@ -173,9 +171,10 @@ def test_particle_sphere_rollers_resist_the_end_rotation(tmp_path):
     # the particle-sphere contact's artefact, shown so that the docs' claim is checked: a roller
     # between two particle columns touches both (so does the hold-down roller), a couple one
     # spacing wide that resists the end rotation. The reinforced beam is more than 15 % stiffer
-    # than the simply supported gross section (measured +28 %); with face contact it is 9 % softer
-    k, k_gross, _ = pressed_beam_stiffness(tmp_path, "particles")
-    assert k / k_gross > 1.15
+    # than the simply supported transformed section (measured +28.5 %); with face contact it is
+    # 1.9 % softer (above)
+    k, _, k_transformed = pressed_beam_stiffness(tmp_path, "particles")
+    assert k / k_transformed > 1.15
 
 
 @pytest.mark.slow

@@ -296,7 +296,7 @@ def test_steel_follows_its_flow_stress_curve():
     assert plastic.sum() > 1000 and ep[-1] > 0.11
     assert_allclose(s[plastic], expected(ep[plastic]), rtol=1e-9)
     # one bar element, the same curve, stretched at constant speed
-    params = MaterialTable.build([mat], np.zeros(2, dtype=np.int64), 0.01).params
+    table = MaterialTable.build([mat], np.zeros(2, dtype=np.int64), 0.01)
     x = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]])
     v = np.array([[0.0, 0.0, 0.0], [1e-4, 0.0, 0.0]])
     state = np.zeros((1, 7))
@@ -305,8 +305,8 @@ def test_steel_follows_its_flow_stress_curve():
     stress, strain = [], []
     for _ in range(1400):
         x[1, 0] += 1e-4
-        _truss_forces(x, v, one, one + 1, one, np.full(3, np.nan), np.ones(1), np.ones(1), one, params, state,
-                      1.0, np.zeros((2, 3)), np.zeros(2))
+        _truss_forces(x, v, one, one + 1, one, np.full(3, np.nan), np.ones(1), np.ones(1), one, table.model,
+                      table.params, state, 1.0, np.zeros((2, 3)), np.zeros(2))
         stress.append(state[0, E_SIGMA])
         strain.append(state[0, E_EQPS])
     stress, strain = np.array(stress), np.array(strain)

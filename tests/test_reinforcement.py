@@ -103,6 +103,23 @@ def test_an_embedded_bar_yields_at_its_yield_force():
     assert sim.members.elem_state[-1, 1] > 0.0  # equivalent plastic strain of the last element
 
 
+
+def test_a_bar_of_an_elastic_material_stays_elastic():
+    # reference: Hooke's law N = E A eps at the loaded element, 1e-9 (the same arithmetic).
+    # Regression: an `elastic` bar material has no yield strength in the table, and the truss
+    # update took it as f_y = 0: such bars yielded at zero stress and broke (eps_f = 0) at the
+    # first step, so the elastic verification beams had bars that carried nothing
+    case = pull_out_case({"law": "fib2010"}, length=0.3, dx=0.02)
+    case["reinforcement"][0]["material"] = {k: STEEL[k] for k in ("density", "youngs_modulus", "poisson_ratio")}
+    case["reinforcement"][0]["material"]["model"] = "elastic"
+    sim = Simulation(case)
+    pull(sim, 0.5, 4e-3)
+    m = sim.members
+    A = np.pi * D ** 2 / 4
+    assert m.axial_strain()[-1] > 1.5 * STEEL["yield_strength"] / STEEL["youngs_modulus"]  # past steel's yield
+    assert_allclose(m.axial_force()[-1], STEEL["youngs_modulus"] * A * m.axial_strain()[-1], rtol=1e-9)
+    assert not m.elem_state[:, 1].any() and not m.elem_state[:, 2].any()  # no plastic strain, none broken
+
 def test_a_bar_outside_the_concrete_is_refused():
     case = pull_out_case()
     case["reinforcement"][0].update(start=[0.0, 0.5, 0.5], end=[0.06, 0.5, 0.5])

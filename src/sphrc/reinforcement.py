@@ -9,7 +9,8 @@ Truss element e between nodes a and b (b may be the mirror image of a across a s
     eps = l / L0 - 1,   sigma = E (eps - eps_p),   N = A sigma,   f_a = +N e_ab,  f_b = -N e_ab
 
 with uniaxial von Mises plasticity (yield f_y SDIF + H eps_p_eq, radial return), fracture at
-eps_p_eq > eps_f (N = 0 afterwards) and the Malvar-Crawford SDIF at the element's axial rate.
+eps_p_eq > eps_f (N = 0 afterwards) and the Malvar-Crawford SDIF at the element's axial rate;
+a bar of an ``elastic`` material (verification runs) stays elastic.
 
 Bond (``bond.py``): each node n is tied to the concrete displacement interpolated at its
 reference position by linear moving least squares, u_c(n) = sum_k phi_nk u_k (exact for linear
@@ -27,7 +28,7 @@ from .jit import kernel
 from .bond import BP_KPERP, _bond_tau, bond_parameters
 from .dif import _sdif
 from .neighbours import _reflect, _sign
-from .state import P_E, P_EPS_F, P_FY, P_SRATE
+from .state import P_E, P_EPS_F, P_FY, P_SRATE, STEEL
 from .steel import _flow_stress, _plastic_increment
 
 # element state columns
@@ -177,9 +178,11 @@ def _mls_weights(X, i, j, m, w, planes, h):
 
 
 @kernel()
-def _truss_forces(x, v, elem_a, elem_b, elem_mirror, planes, area, L0, elem_material, params,
+def _truss_forces(x, v, elem_a, elem_b, elem_mirror, planes, area, L0, elem_material, models, params,
                   elem_state, dt, f_out, e_int):
     """Axial forces of all truss elements added to f_out; stress work added to e_int.
+    ``models`` holds the material model codes: an element of an elastic material (verification
+    runs) stays elastic, one of steel yields, hardens and breaks.
 
     With dt = 0 the forces of the current state are evaluated without updating it."""
     for e in range(elem_a.size):
@@ -206,7 +209,7 @@ def _truss_forces(x, v, elem_a, elem_b, elem_mirror, planes, area, L0, elem_mate
                 eps = ln / L0[e] - 1.0
                 sdif = _sdif(rate, prm[P_FY]) if prm[P_SRATE] > 0 else 1.0
                 sig = E * (eps - st[E_EPSP])
-                if abs(sig) > _flow_stress(prm, st[E_EQPS], sdif):
+                if models[elem_material[e]] == STEEL and abs(sig) > _flow_stress(prm, st[E_EQPS], sdif):
                     dg = _plastic_increment(prm, st[E_EQPS], abs(sig), E, sdif)
                     sgn = 1.0 if sig > 0.0 else -1.0
                     st[E_EPSP] += sgn * dg

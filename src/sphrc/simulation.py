@@ -105,7 +105,7 @@ class Simulation:
         m = self.members
         if m is not None:
             _truss_forces(p.x, p.v, m.elem_a, m.elem_b, m.elem_mirror, self._planes, m.elem_area,
-                          m.elem_length, m.elem_material, el.params, m.elem_state, dt, p.f_rebar, p.e_int)
+                          m.elem_length, m.elem_material, el.model, el.params, m.elem_state, dt, p.f_rebar, p.e_int)
             dw_bond = _bond_forces(p.u, m.node, m.tangent, m.perimeter_length, m.transverse_stiffness,
                                    m.bond_offsets, m.bond_j, m.bond_mirror, m.bond_phi, m.bond_params,
                                    m.bond_state, dt > 0.0, p.f_rebar)
