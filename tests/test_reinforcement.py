@@ -12,6 +12,7 @@ from numpy.testing import assert_allclose
 
 from sphrc.bond import bond_envelope
 from sphrc.config import ConfigError, check_material
+from sphrc.reinforcement import E_EQPS, E_FAILED
 from sphrc.simulation import Simulation
 
 D = 0.016
@@ -103,7 +104,6 @@ def test_an_embedded_bar_yields_at_its_yield_force():
     assert sim.members.elem_state[-1, 1] > 0.0  # equivalent plastic strain of the last element
 
 
-
 def test_a_bar_of_an_elastic_material_stays_elastic():
     # reference: Hooke's law N = E A eps at the loaded element, 1e-9 (the same arithmetic).
     # Regression: an `elastic` bar material has no yield strength in the table, and the truss
@@ -118,7 +118,8 @@ def test_a_bar_of_an_elastic_material_stays_elastic():
     A = np.pi * D ** 2 / 4
     assert m.axial_strain()[-1] > 1.5 * STEEL["yield_strength"] / STEEL["youngs_modulus"]  # past steel's yield
     assert_allclose(m.axial_force()[-1], STEEL["youngs_modulus"] * A * m.axial_strain()[-1], rtol=1e-9)
-    assert not m.elem_state[:, 1].any() and not m.elem_state[:, 2].any()  # no plastic strain, none broken
+    assert not m.elem_state[:, E_EQPS].any() and not m.elem_state[:, E_FAILED].any()
+
 
 def test_a_bar_outside_the_concrete_is_refused():
     case = pull_out_case()
