@@ -124,12 +124,14 @@ class ImpactSimulation(Simulation):
                              [0.0, 0.0, -self.impact_speed], kinematic=not drop,
                              rim=st.get("diameter", 2 * st["tip_radius"]) / 2)]
         xs = [span / 2] if c["model"] != "full" else [-span / 2, span / 2]
+        hold_downs = []
         for k, x in enumerate(xs):
             rigid.append(RigidCylinder(f"support-{k}", [x, 0.0, -sup["radius"]], [0, 1, 0],
                                        sup["radius"], sup["friction"]))
             if sup["uplift_restraint"]:
-                rigid.append(RigidCylinder(f"hold-down-{k}", [x, 0.0, d + sup["radius"]], [0, 1, 0],
-                                           sup["radius"], sup["friction"]))
+                hold_downs.append(RigidCylinder(f"hold-down-{k}", [x, 0.0, d + sup["radius"]], [0, 1, 0],
+                                                sup["radius"], sup["friction"]))
+                rigid.append(hold_downs[-1])
         probes = {"midspan_bottom": [0.0, 0.0, 0.0], "midspan_top": [0.0, 0.0, d],
                   "midspan_mid_height": [0.0, 0.0, d / 2], "support_mid_height": [span / 2, 0.0, d / 2]}
         bond = bond_law(load_yaml(c["materials"]), spec)
@@ -139,7 +141,7 @@ class ImpactSimulation(Simulation):
         faces = c["solver"]["contact_surface"] == "faces"
         for body in rigid:  # rest every body on the discrete surface (see _place)
             _place(body, assembly.contact.X, assembly.contact.radius, c["gap"] if body.moving else 0.0,
-                   play=faces and body.name.startswith("hold-down"))
+                   play=faces and body in hold_downs)
         super().__init__(c, assembly)
         inelastic = [m["model"] for m in model.materials] == ["concrete"] + ["steel"] * (len(model.materials) - 1)
         self.estimate = (rigid_plastic_estimate(spec, materials, c.get("drop_height", 0.0), float(np.linalg.norm(c["gravity"])))
