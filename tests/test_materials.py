@@ -130,6 +130,48 @@ def test_cap_strain_scale_speeds_up_hardening():
     assert -i1[-1] > 1.6 * FC
 
 
+def test_compaction_cap_follows_the_crush_curve_of_holmquist_johnson_cook():
+    # reference: the crush curve of Holmquist, Johnson & Cook (1993): elastic to the crush
+    # pressure f'c / 3, then the mean pressure rises with the volumetric strain mu at the
+    # crush-to-lock slope H = (800 - 16) MPa / (0.10 - 0.001) = 7.92 GPa (their 48 MPa
+    # concrete). The model's cap I1h = f'c + 3 H_p max(-ev_p, 0) with H_p = H K / (K - H) must
+    # give exactly that slope on the total strain: tolerance 1e-6 (a linear law, to round-off).
+    mat = concrete(rate_effects=NO_RATE, cap_hardening="compaction")
+    ds = drive(mat, [hydrostatic(1e-5, -0.02, 400)])
+    p = -np.trace(ds.stress.values, axis1=1, axis2=2) / 3
+    mu = -np.trace(ds.strain.values, axis1=1, axis2=2)
+    ev = ds.volumetric_plastic_strain.values
+    first = np.argmax(ev < 0)
+    assert abs(p[first] / (FC / 3) - 1) < 0.05  # the step that crosses the crush pressure
+    K = mat["youngs_modulus"] / (3 * (1 - 2 * mat["poisson_ratio"]))
+    mu_crush = FC / 3 / K
+    crushed = ev < 0
+    assert_allclose(p[crushed], FC / 3 + 7.92e9 * (mu[crushed] - mu_crush), rtol=1e-6)
+    # at 2 % volumetric strain the concrete is far from the printed cap's bound (0.83 f'c)
+    assert p[-1] > 3 * FC
+
+
+def test_compaction_cap_leaves_the_cone_its_strengths():
+    # with the compaction cap the cap hardens out of the way of the Drucker-Prager cone:
+    # uniaxial f'c and Kupfer's equibiaxial 1.16 f'c (the points the default calibration goes
+    # through) to 1e-6, and confined strengths equal to the cone's own prediction
+    # sigma_1 / f'c = 1 + s_3 (1 + 2 alpha / 3) / (1 - alpha / 3) (1e-3). Against Richart's
+    # f'c + 4.1 sigma_3 that is -30 % at sigma_3 = 0.2 f'c: the cone's slope, not the cap, is
+    # then what is left of finding 6 (docs/method.md).
+    kw = {"cap_hardening": "compaction"}
+    assert compressive_strength(uniaxial(1e-5, -0.004, 400), **kw) == pytest.approx(1.0, rel=1e-6)
+    assert compressive_strength(biaxial(1e-5, -0.006, 600), **kw) == pytest.approx(1.16, rel=1e-6)
+    alpha = drucker_prager_constants(concrete())[0]
+    for s3 in (0.05, 0.2, 1.0):
+        cone = 1 + s3 * (1 + 2 * alpha / 3) / (1 - alpha / 3)
+        assert compressive_strength(confined(1e-5, -0.02, 1000, -s3 * FC), **kw) == pytest.approx(cone, rel=1e-3)
+
+
+def test_compaction_modulus_must_be_below_the_bulk_modulus():
+    with pytest.raises(ConfigError, match=r"'material.compaction_modulus' = 3e\+10 is not allowed: .* below the bulk"):
+        concrete(cap_hardening="compaction", compaction_modulus=3e10)
+
+
 # --- strength under multiaxial compression --------------------------------------------------
 # References: Kupfer, Hilsdorf & Ruesch (1969, ACI J. 66(8)), equibiaxial strength 1.16 f'c;
 # Richart, Brandtzaeg & Brown (1928, Univ. Illinois Eng. Exp. Sta. Bull. 185), axial strength

@@ -5,7 +5,10 @@ Plasticity acts on the effective (undamaged) stress sigma_eff (model-assumptions
     f_DP = q + alpha I1 / 3 - k,    q = sqrt(3/2 s:s)                     (eq. 8)
     f_PC = -I1 - I1h(ev_p),         I1h = h' / (1 + exp(c ev_p))          (eqs. 9-10)
 
-(h' / f'c: ``cap_height_factor``, 2.5 as printed; c: ``cap_strain_scale``, 1 as printed),
+(h' / f'c: ``cap_height_factor``, 2.5 as printed; c: ``cap_strain_scale``, 1 as printed), or,
+with ``cap_hardening: compaction``, the crush curve of Holmquist, Johnson & Cook (1993):
+I1h = f'c + 3 H_p max(-ev_p, 0), compaction from the mean pressure f'c / 3 with the plastic
+modulus H_p = H K / (K - H) of their crush-to-lock slope dp/dmu = H (``compaction_modulus``);
 both associative. Tension belongs to the damage cut-off below, so DP acts on compression-side
 states (trial I1 < 0); otherwise it would cap the effective stress of an open crack and spoil
 the fracture energy. The returns are a radial return on DP with
@@ -38,44 +41,58 @@ import numpy as np
 from .jit import kernel
 from .dif import _cdif, _tdif
 from .linalg3 import _contract, _rotate, _sym_eig, _sym_eigvals
-from .state import (P_ALPHA, P_CAPSCALE, P_CRATE, P_E, P_FC, P_FT, P_G, P_GF, P_HBAND, P_HCAP,
+from .state import (P_ALPHA, P_CAPLAW, P_CAPSCALE, P_CRATE, P_E, P_FC, P_FT, P_G, P_GF, P_HBAND, P_HCAP,
                     P_FRICTION, P_K, P_KDP, P_LAM, P_NU, P_SHEAR, P_TRATE, S_CRACKED, S_DAMAGE, S_DIF_C, S_DIF_T,
                     S_EPSP, S_EVP, S_FRAME, S_KAPPA, S_SEFF, S_SLIP, S_WD, S_WF, S_WP)
 
 
+CAP_PRINTED, CAP_COMPACTION = 0, 1  # ``cap_hardening`` codes
+
+
 @kernel(inline="always")
-def _cap_i1h(hcap, scale, ev):
+def _cap_i1h(law, hcap, scale, ev):
+    """-I1 of the cap at ev_p: printed h' / (1 + exp(c ev)); compaction hcap + scale max(-ev, 0)."""
+    if law == CAP_COMPACTION:
+        return hcap + scale * max(-ev, 0.0)
     return hcap / (1.0 + np.exp(scale * ev))
 
 
+@kernel(inline="always")
+def _cap_slope(law, hcap, scale, ev):
+    """-dI1h/dev_p, the cap's hardening (eq. 11's term for the printed cap)."""
+    if law == CAP_COMPACTION:
+        return scale if ev < 0.0 else 0.0
+    e = np.exp(scale * ev)
+    return hcap * scale * e / (1.0 + e) ** 2
+
+
 @kernel()
-def _cap_solve(i1_tr, ev_n, K, hcap, scale):
+def _cap_solve(i1_tr, ev_n, K, law, hcap, scale):
     """Volumetric plastic strain increment dev <= 0 with -(I1_tr - 3K dev) = I1h(ev_n + dev)."""
     lo = -(-i1_tr) / (3.0 * K) - 1.0  # g(lo) < 0: 3K dev alone outweighs -I1_tr
     hi = 0.0
     dev = 0.0
     for _ in range(100):
-        e = np.exp(scale * (ev_n + dev))
-        g = -i1_tr + 3.0 * K * dev - hcap / (1.0 + e)
+        g = -i1_tr + 3.0 * K * dev - _cap_i1h(law, hcap, scale, ev_n + dev)
         if abs(g) < 1e-12 * hcap:
             break
         if g > 0.0:
             hi = dev
         else:
             lo = dev
-        dg = 3.0 * K + hcap * scale * e / (1.0 + e) ** 2
+        dg = 3.0 * K + _cap_slope(law, hcap, scale, ev_n + dev)
         step = dev - g / dg
         dev = step if lo < step < hi else 0.5 * (lo + hi)
     return dev
 
 
 @kernel()
-def _return_map(s_tr, i1_tr, ev_n, G, K, alpha, k, hcap, scale, out):
+def _return_map(s_tr, i1_tr, ev_n, G, K, alpha, k, law, hcap, scale, out):
     """Associative return of the trial stress onto DP / cap / corner; returns the surface hit
     (0 elastic, 1 DP, 2 cap, 3 corner, 4 apex); DP only for trial I1 < 0. ``s_tr`` deviator, ``out`` full stress."""
     q_tr = np.sqrt(1.5 * _contract(s_tr, s_tr))
     f_dp = q_tr + alpha * i1_tr / 3.0 - k
-    f_cap = -i1_tr - _cap_i1h(hcap, scale, ev_n)
+    f_cap = -i1_tr - _cap_i1h(law, hcap, scale, ev_n)
     q = q_tr
     i1 = i1_tr
     surface = 0
@@ -90,10 +107,10 @@ def _return_map(s_tr, i1_tr, ev_n, G, K, alpha, k, hcap, scale, out):
             i1 = 3.0 * k / alpha
             surface = 4
         ev = ev_n + (i1_tr - i1) / (3.0 * K)
-        if -i1 > _cap_i1h(hcap, scale, ev):
+        if -i1 > _cap_i1h(law, hcap, scale, ev):
             f_cap = 1.0  # the DP return crossed the cap: corner
     if f_cap > 0.0:
-        dev = _cap_solve(i1_tr, ev_n, K, hcap, scale)
+        dev = _cap_solve(i1_tr, ev_n, K, law, hcap, scale)
         i1 = i1_tr - 3.0 * K * dev
         q = q_tr
         surface = 2
@@ -147,7 +164,7 @@ def _concrete_update(prm, st, sig, D, Q, rate, dt, out, work):
         for b in range(3):
             s_tr[a, b] = tr[a, b] - (i1_tr / 3.0 if a == b else 0.0)
     new = work[2]
-    _return_map(s_tr, i1_tr, st[S_EVP], G, K, prm[P_ALPHA], k, hcap, prm[P_CAPSCALE], new)
+    _return_map(s_tr, i1_tr, st[S_EVP], G, K, prm[P_ALPHA], k, int(prm[P_CAPLAW]), hcap, prm[P_CAPSCALE], new)
     # plastic strain increment C^-1 : (trial - new), plastic work with the returned stress
     i1 = new[0, 0] + new[1, 1] + new[2, 2]
     dev = (i1_tr - i1) / (3.0 * K)

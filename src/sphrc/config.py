@@ -137,8 +137,8 @@ MATERIAL_KEYS = {
     "concrete": {"required": ["compressive_strength"],
                  "defaults": {"density": 2400.0, "poisson_ratio": 0.2, "fracture_energy": 120.0,
                               "dp_calibration": "biaxial", "biaxial_strength_ratio": 1.16,
-                              "confinement_factor": 4.1, "cap_height_factor": 2.5,
-                              "cap_strain_scale": 1.0, "shear_retention": 0.0, "crack_friction": 0.0,
+                              "confinement_factor": 4.1, "cap_hardening": "printed",
+                              "cap_height_factor": 2.5, "cap_strain_scale": 1.0, "compaction_modulus": 7.92e9, "shear_retention": 0.0, "crack_friction": 0.0,
                               "rate_effects": {"compression": True, "tension": True}},
                  "optional": ["youngs_modulus", "tensile_strength"]},
 }
@@ -187,6 +187,12 @@ def check_material(mat, where="material", spacing=None):
         if ft >= fc:
             raise ConfigError(f"config key '{where}.tensile_strength' = {ft} is not allowed: must "
                               f"be below {where}.compressive_strength = {fc}")
+        E, nu = mat["youngs_modulus"], mat["poisson_ratio"]
+        K = E / (3 * (1 - 2 * nu))
+        if mat["cap_hardening"] == "compaction" and mat["compaction_modulus"] >= K:
+            raise ConfigError(f"config key '{where}.compaction_modulus' = {mat['compaction_modulus']:.4g} is not "
+                              f"allowed: the crush curve's slope must be below the bulk modulus E / (3 (1 - 2 nu)) "
+                              f"= {K:.4g} Pa")
         if spacing is not None:
             limit = 2 * mat["fracture_energy"] * mat["youngs_modulus"] / ft ** 2
             if spacing >= limit:

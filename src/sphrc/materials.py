@@ -17,10 +17,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from .jit import kernel
-from .concrete import _concrete_update
+from .concrete import CAP_COMPACTION, CAP_PRINTED, _concrete_update
 from .config import ConfigError
 from .linalg3 import _hughes_winget, _rotate, _sym_eigvals
-from .state import (CONCRETE, MODEL_CODES, NPARAM, P_ALPHA, P_CAPSCALE, P_CRATE, P_CURVE_EP, P_CURVE_S, P_E,
+from .state import (CONCRETE, MODEL_CODES, NPARAM, P_ALPHA, P_CAPLAW, P_CAPSCALE, P_CRATE, P_CURVE_EP, P_CURVE_S, P_E,
                     P_EPS_F, P_FC, P_FT, P_FY, P_G, P_GF, P_H, P_HBAND, P_HCAP, P_K, P_KDP,
                     P_LAM, P_NCURVE, P_NU, P_RHO, P_SHEAR, P_FRICTION, P_SRATE, P_TRATE, S_RATE, S_SEFF, STEEL)
 from .steel import _steel_update
@@ -51,6 +51,18 @@ def drucker_prager_constants(mat):
     return alpha, fc * (1 - alpha / 3)
 
 
+def cap_constants(mat, K):
+    """(law code, hcap, scale) of the cap (concrete.py): printed, h' = ``cap_height_factor`` f'c
+    and c = ``cap_strain_scale``; compaction (Holmquist, Johnson & Cook 1993), onset at the
+    mean pressure f'c / 3 (-I1 = f'c) and 3 H_p with the plastic modulus H_p = H K / (K - H)
+    of the total-strain slope dp/dmu = H = ``compaction_modulus`` (checked below K)."""
+    fc = mat["compressive_strength"]
+    if mat["cap_hardening"] == "compaction":
+        H = mat["compaction_modulus"]
+        return CAP_COMPACTION, fc, 3 * H * K / (K - H)
+    return CAP_PRINTED, mat["cap_height_factor"] * fc, mat["cap_strain_scale"]
+
+
 def parameter_row(mat, spacing):
     """The table row of one validated material dict; ``spacing`` is the crack band width, m."""
     row = np.zeros(NPARAM)
@@ -75,8 +87,7 @@ def parameter_row(mat, spacing):
     elif mat["model"] == "concrete":
         row[P_FC], row[P_FT] = mat["compressive_strength"], mat["tensile_strength"]
         row[P_ALPHA], row[P_KDP] = drucker_prager_constants(mat)
-        row[P_HCAP] = mat["cap_height_factor"] * mat["compressive_strength"]
-        row[P_CAPSCALE] = mat["cap_strain_scale"]
+        row[P_CAPLAW], row[P_HCAP], row[P_CAPSCALE] = cap_constants(mat, row[P_K])
         row[P_GF] = mat["fracture_energy"]
         row[P_SHEAR] = mat["shear_retention"]
         row[P_FRICTION] = mat["crack_friction"]

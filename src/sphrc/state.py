@@ -29,7 +29,9 @@ PARAMETERS_STEEL = (
 PARAMETERS_CONCRETE = (
     ("P_FC", 1, "compressive strength f'c, Pa"), ("P_FT", 1, "tensile strength f_t, Pa"),
     ("P_ALPHA", 1, "Drucker-Prager alpha"), ("P_KDP", 1, "Drucker-Prager k, Pa"),
-    ("P_HCAP", 1, "cap hardening h' = 2.5 f'c, Pa"), ("P_CAPSCALE", 1, "cap strain scale c"),
+    ("P_CAPLAW", 1, "cap hardening law: 0 printed, 1 compaction"),
+    ("P_HCAP", 1, "printed: h' = 2.5 f'c; compaction: -I1 at its onset, f'c; Pa"),
+    ("P_CAPSCALE", 1, "printed: strain scale c; compaction: 3 H_p, Pa"),
     ("P_GF", 1, "fracture energy, N/m"), ("P_CRATE", 1, "1: compressive DIF"),
     ("P_TRATE", 1, "1: tensile DIF"), ("P_HBAND", 1, "crack band width, m"),
     ("P_SHEAR", 1, "shear retention factor of a crack"),

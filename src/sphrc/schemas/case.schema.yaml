@@ -102,6 +102,13 @@ properties:
         type: number
         exclusiveMinimum: 1
         description: "Concrete: k_R of the confined strength sigma_1 = f'c + k_R sigma_3 for the triaxial calibration (default 4.1, Richart, Brandtzaeg & Brown 1928)."
+      cap_hardening:
+        enum: [printed, compaction]
+        description: "Concrete: hardening of the plane cap: printed (eq. 10, -I1 <= h' / (1 + exp(c ev_p)), bounded by h'; default) or compaction (the crush curve of Holmquist, Johnson & Cook 1993: -I1 <= f'c + 3 H_p max(-ev_p, 0), compaction from the mean pressure f'c / 3, H_p the plastic part of compaction_modulus; cap_height_factor and cap_strain_scale are then not used)."
+      compaction_modulus:
+        type: number
+        exclusiveMinimum: 0
+        description: "Concrete, cap_hardening compaction: slope dp/dmu of mean pressure over volumetric strain between crushing and locking, Pa (default 7.92e9 = (800 - 16) MPa / (0.10 - 0.001), Holmquist, Johnson & Cook 1993, 48 MPa concrete; must be below the bulk modulus)."
       cap_height_factor:
         type: number
         exclusiveMinimum: 0
