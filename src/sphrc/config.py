@@ -138,7 +138,8 @@ MATERIAL_KEYS = {
                  "defaults": {"density": 2400.0, "poisson_ratio": 0.2, "fracture_energy": 120.0,
                               "dp_calibration": "biaxial", "biaxial_strength_ratio": 1.16,
                               "confinement_factor": 4.1, "cap_hardening": "printed",
-                              "cap_height_factor": 2.5, "cap_strain_scale": 1.0, "compaction_modulus": 7.92e9, "shear_retention": 0.0, "crack_friction": 0.0,
+                              "cap_height_factor": 2.5, "cap_strain_scale": 1.0, "compaction_modulus": 7.92e9,
+                              "shear_retention": 0.0, "crack_friction": 0.0,
                               "rate_effects": {"compression": True, "tension": True}},
                  "optional": ["youngs_modulus", "tensile_strength"]},
 }
