@@ -7,6 +7,7 @@ materials:
     model: concrete
     compressive_strength: 42.0e6
     fracture_energy: 120.0
+    cap_hardening: compaction
   D10:
     model: steel
     density: 7850.0
@@ -51,6 +52,7 @@ provenance:
   bond: "fib Model Code 2010, 6.1.1, Table 6.1-1: pull-out failure, good bond conditions (tau_max = 2.5 sqrt(f_ck), s1 = 1 mm, s2 = 2 mm, s3 = clear rib spacing, alpha = 0.4, tau_f = 0.4 tau_max); s3 = 10 mm ASSUMED (rib spacing not known here)"
   concrete.compressive_strength: "UNVERIFIED: 42 MPa, commonly reported for the tests (model-assumptions §3, §6)"
   concrete.fracture_energy: "ASSUMED: within the 100-150 N/m range of model-assumptions §3"
+  concrete.cap_hardening: "Holmquist, Johnson & Cook (1993), 48 MPa concrete: pores crush from p = f'c / 3 with dp/dmu = (800 - 16) MPa / (0.10 - 0.001) = 7.92 GPa (the default compaction_modulus); chosen before any beam run, adopted 2026-12-17 after its resolution ladder (docs/results.md, 'A cap that compacts')"
   concrete (other values): "defaults of model-assumptions §3: f_t = 0.33 sqrt(f'c), E = 4700 sqrt(f'c), nu = 0.2, rho = 2400"
   steel E, nu, rho: "model-assumptions §5: 200 GPa, 0.3, 7850 kg/m3"
   D10.yield_strength: "UNVERIFIED: 295 MPa (model-assumptions §6)"

@@ -25,8 +25,9 @@ def compressed_cube(material, rate, strain, n=6, dx=0.01):
         "fixed": [{"lower": [0, 0, H - dx], "upper": [H, H, H], "velocity": [None, None, -rate * H]}],
         "time": {"end": strain / rate, "output_interval": strain / rate},
         # hourglass control off: its elastic stiffness resists plastic flow (at the default
-        # alpha = 1 the cube peaks 13 % above f'c and the steel plateau lies 5 % above f_y, a
-        # known limit of the control, docs/method.md); these tests check the material models.
+        # alpha = 1 the cube peaks 19 % above f'c and the steel's axial plateau lies 5 % above
+        # f_y, a known limit of the control, docs/method.md and results.md, "Where the
+        # hourglass control works"); these tests check the material models.
         # The paper's artificial viscosity (alpha = 1) damps the block's ringing at 10/s; at the
         # default 0.3 the cube cracks laterally a little earlier: peak 0.943 f'c (-5.7 %) and
         # a rate ratio 3.9 % above CDIF, against 0.973 f'c and within 2 % here
