@@ -8,6 +8,7 @@ import numpy as np
 import pandas as pd
 import pytest
 import xarray as xr
+import yaml
 from numpy.testing import assert_allclose
 
 from sphrc.config import ConfigError
@@ -218,7 +219,12 @@ def test_a_real_run_goes_through_postprocess_aggregate_and_summary(tmp_path):
             "spacing": 0.025, "time": {"end": 5e-4, "output_interval": 1e-4}}
     sim = ImpactSimulation(case)
     sim.run(progress=False)
-    post = postprocess_run(sim.to_dataset(), 5e-4, 1e-4, 1e-4)
+    ds = sim.to_dataset()
+    # the run records the materials it used, defaults filled in (the file alone could change)
+    used = yaml.safe_load(ds.attrs["materials_config"])
+    assert used["materials"]["concrete"]["compressive_strength"] == 36.8e6
+    assert used["materials"]["concrete"]["cap_hardening"] == "printed" and "law" in used["bond"]
+    post = postprocess_run(ds, 5e-4, 1e-4, 1e-4)
     for name in HISTORIES:
         assert name in post and np.isfinite(post[name].values).all(), name
     runs, _ = summary_table(aggregate([post]), load_measurements(ROOT / "resources/experiments/measurements.csv"))

@@ -62,6 +62,11 @@ def _copy(value):
     return value
 
 
+def dump_yaml(value):
+    """YAML text of a config value, numpy scalars and arrays written as plain numbers and lists."""
+    return yaml.safe_dump(_copy(value), sort_keys=False)
+
+
 _Validator = _with_defaults(jsonschema.Draft202012Validator)
 
 

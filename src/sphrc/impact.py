@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from .assembly import assemble
-from .config import ConfigError, load_schema, load_yaml, validate
+from .config import ConfigError, dump_yaml, load_schema, load_yaml, validate
 from .contact import RigidCylinder, RigidSphere
 from .particles import Particles, lattice_cells
 from .run_output import check_run_output
@@ -135,6 +135,9 @@ class ImpactSimulation(Simulation):
         probes = {"midspan_bottom": [0.0, 0.0, 0.0], "midspan_top": [0.0, 0.0, d],
                   "midspan_mid_height": [0.0, 0.0, d / 2], "support_mid_height": [span / 2, 0.0, d / 2]}
         bond = bond_law(load_yaml(c["materials"]), spec)
+        # what the run used: the materials with every default filled in, and the bond law
+        self.materials_config = dump_yaml({"materials": dict(zip(model.material_names, model.materials)),
+                                           "bond": bond})
         lo, hi = model_box(spec, c["model"])
         assembly = assemble(particles, model.materials, model.planes, rigid, probes, c["solver"], c["gravity"],
                             (lo, *lattice_cells(lo, hi, dx)), model.reinforcement_lines(), bond)
@@ -219,7 +222,7 @@ class ImpactSimulation(Simulation):
                         spacing_m=self.case["spacing"],
                         drop_energy_J=0.5 * self.spec["striker"]["mass"] * self.impact_speed ** 2,
                         striker_mass_kg=float(self.spec["striker"]["mass"]),
-                        specimen_config=str(self.spec))
+                        specimen_config=str(self.spec), materials_config=self.materials_config)
         check_run_output(ds, f"the run of {self.case.get('name', self.spec['name'])}")
         return ds
 
