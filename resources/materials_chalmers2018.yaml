@@ -11,6 +11,7 @@ materials:
     youngs_modulus: 32.53e9
     poisson_ratio: 0.2
     fracture_energy: 137.1
+    cap_hardening: compaction
   bar6:
     model: steel
     density: 7850.0
@@ -34,6 +35,7 @@ provenance:
   concrete.youngs_modulus: "thesis p100 [82]: Eurocode 2 E_cm = 32.53 GPa (not measured)"
   concrete.poisson_ratio: "ASSUMED: 0.2 (Eurocode 2 3.1.3(4))"
   concrete.fracture_energy: "thesis Table 8.1 p100 [82]: G_F = 137.1 N/m (wedge splitting)"
+  concrete.cap_hardening: "Holmquist, Johnson & Cook (1993), 48 MPa concrete: pores crush from p = f'c / 3 with dp/dmu = 7.92 GPa (the default compaction_modulus), not fitted to these tests; the same cap as the Fujikake concrete (resources/materials.yaml), adopted for both on the Fujikake resolution ladder's decision rule (docs/results.md, 'A cap that compacts') before these beams were run with it (2026-12-17; the runs before it used the printed cap)"
   bar6.youngs_modulus, yield_strength: "thesis Table 8.1 p100 [82], Tables A.2-A.5: mean of 7 bar tests, E_s = 196 GPa, f_0.2 = 513 MPa"
   bar6.hardening_modulus: "derived: linear hardening from f_0.2 = 513 MPa at yield to f_u = 623 MPa at the ultimate strain 10.6 % (thesis Table 8.1): (623 - 513) MPa / (0.106 - 513 / 196000); the thesis' multi-linear curve (p234) is the sensitivity variant bar6_curve (hardening_curve) of resources/materials_chalmers2018_sensitivity.yaml; the validation keeps the linear law it was run with"
   bar6.fracture_strain: "thesis Table 8.1 p100 [82]: ultimate strain 10.6 %"

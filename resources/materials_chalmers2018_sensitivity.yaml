@@ -3,6 +3,7 @@
 materials:
   concrete:
     model: concrete
+    cap_hardening: compaction
     density: 2384.0
     compressive_strength: 36800000.0
     tensile_strength: 2821000.0
@@ -30,6 +31,7 @@ materials:
       stress: [420.0e6, 500.0e6, 520.0e6, 560.0e6, 590.0e6, 610.0e6, 620.0e6, 623.0e6]
   concrete_ft_split:
     model: concrete
+    cap_hardening: compaction
     density: 2384.0
     compressive_strength: 36800000.0
     tensile_strength: 4720000.0
@@ -38,6 +40,7 @@ materials:
     fracture_energy: 137.1
   concrete_E_plus10:
     model: concrete
+    cap_hardening: compaction
     density: 2384.0
     compressive_strength: 36800000.0
     tensile_strength: 2821000.0
@@ -46,6 +49,7 @@ materials:
     fracture_energy: 137.1
   concrete_E_minus10:
     model: concrete
+    cap_hardening: compaction
     density: 2384.0
     compressive_strength: 36800000.0
     tensile_strength: 2821000.0
@@ -82,6 +86,7 @@ provenance:
   concrete.youngs_modulus: 'thesis p100 [82]: Eurocode 2 E_cm = 32.53 GPa (not measured)'
   concrete.poisson_ratio: 'ASSUMED: 0.2 (Eurocode 2 3.1.3(4))'
   concrete.fracture_energy: 'thesis Table 8.1 p100 [82]: G_F = 137.1 N/m (wedge splitting)'
+  concrete (all variants).cap_hardening: 'the compaction cap of resources/materials_chalmers2018.yaml (2026-12-17); the sensitivity results in docs/validation.md were computed before it, with the printed cap'
   bar6.youngs_modulus, yield_strength: 'thesis Table 8.1 p100 [82], Tables A.2-A.5:
     mean of 7 bar tests, E_s = 196 GPa, f_0.2 = 513 MPa'
   bar6.hardening_modulus: 'derived: linear hardening from f_0.2 = 513 MPa at yield
