@@ -18,6 +18,7 @@ import numpy as np
 import yaml
 
 from . import __version__
+from .config import dump_yaml
 from .history import SCALARS
 from .output import git_revision
 
@@ -53,17 +54,13 @@ def config_differences(old, new):
             for k in sorted(set(a) | set(b)) if a.get(k, "(absent)") != b.get(k, "(absent)")]
 
 
-def _plain(config):
-    return yaml.safe_load(yaml.safe_dump(config, sort_keys=True))
-
-
 class Checkpointer:
     """Checkpoints of one run in ``directory`` every ``every_steps`` steps and/or every
     ``every_seconds`` of wall-clock time."""
 
     def __init__(self, directory, config, every_steps=None, every_seconds=None, keep=2):
         self.directory = Path(directory)
-        self.config = _plain(config)
+        self.config = yaml.safe_load(dump_yaml(config))  # plain values, JSON-safe
         self.every_steps, self.every_seconds, self.keep = every_steps, every_seconds, int(keep)
         self._last_time = wallclock.monotonic()
         self._last_step = None

@@ -11,9 +11,9 @@ from pathlib import Path
 
 import numba
 import numpy as np
-import yaml
 
 from . import __version__
+from .config import dump_yaml
 
 
 def git_revision():
@@ -48,7 +48,7 @@ def provenance(config, **extra):
         "numba_threads": numba.get_num_threads(),
         "numba_threading_layer": _threading_layer(),
         "peak_memory_mb": round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1),
-        "config": yaml.safe_dump(config, sort_keys=False),
+        "config": dump_yaml(config),
     }
     attrs.update({k: (v if isinstance(v, (str, int, float)) else str(v)) for k, v in extra.items()})
     return attrs
