@@ -223,7 +223,9 @@ def test_a_real_run_goes_through_postprocess_aggregate_and_summary(tmp_path):
     # the run records the materials it used, defaults filled in (the file alone could change)
     used = yaml.safe_load(ds.attrs["materials_config"])
     assert used["materials"]["concrete"]["compressive_strength"] == 36.8e6
-    assert used["materials"]["concrete"]["cap_hardening"] == "printed" and "law" in used["bond"]
+    concrete = used["materials"]["concrete"]
+    assert concrete["cap_hardening"] == "compaction" and concrete["compaction_modulus"] > 0  # the file's; a default
+    assert "law" in used["bond"]
     post = postprocess_run(ds, 5e-4, 1e-4, 1e-4)
     for name in HISTORIES:
         assert name in post and np.isfinite(post[name].values).all(), name
