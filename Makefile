@@ -7,7 +7,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-stamp
 JOBS ?= 2
 
-.PHONY: study validation validation-fine report test test-quick bench lint clean clean-cache
+.PHONY: study validation validation-peaks validation-fine report test test-quick bench lint clean clean-cache
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -20,6 +20,10 @@ study: $(STAMP)
 
 validation: $(STAMP)
 	$(BIN)/snakemake --profile workflow/profiles/default --configfile config/config.yaml config/validation.yaml
+
+# the validation study's 7.14 mm rung to 24 ms (the peaks' convergence), about 1.3 hours on 2 cores
+validation-peaks: $(STAMP)
+	$(BIN)/snakemake --profile workflow/profiles/default --configfile config/config.yaml config/validation.yaml config/validation_peaks.yaml --config threads=1
 
 # the validation study's two finest rungs (10 and 7.14 mm), about 1.5 hours on 2 cores
 validation-fine: $(STAMP)

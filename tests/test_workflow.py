@@ -57,6 +57,15 @@ def test_the_fine_validation_overlay_plans_the_four_series_at_its_two_spacings(w
     assert "results/validation_fine/runs/Chalmers-20kg/H5m_dx7.14mm.nc" in out.stdout + out.stderr
 
 
+def test_the_peaks_overlay_plans_the_four_series_at_7mm_to_24ms(workdir):
+    # config/validation_peaks.yaml on top of the validation config (`make validation-peaks`)
+    out = snakemake("-n", "--cores", "2", "--configfile", "config/config.yaml", "config/validation.yaml",
+                    "config/validation_peaks.yaml", cwd=workdir)
+    assert out.returncode == 0, out.stderr
+    assert job_counts(out.stdout + out.stderr)["simulate_impact"] == 4
+    assert "results/validation_peaks/runs/Chalmers-10kg/H2.5m_dx7.14mm.nc" in out.stdout + out.stderr
+
+
 @pytest.mark.parametrize("config, message", [
     ("study: {specimens: [S1616], drop_heights: [-0.3], spacings: [0.025]}",
      "'study.drop_heights.0' = -0.3 is not allowed: must be > 0"),
