@@ -48,22 +48,17 @@ def test_a_study_config_can_switch_the_verification_cases_off(workdir):
     assert not {"prepare_case", "simulate_case", "plot_case"} & set(counts)
 
 
-def test_the_fine_validation_overlay_plans_the_four_series_at_its_two_spacings(workdir):
-    # config/validation_fine.yaml on top of the validation config (`make validation-fine`)
+@pytest.mark.parametrize("overlay, runs", [
+    ("validation_fine", 8),  # `make validation-fine`: the four series at 10 and 7.14 mm
+    ("validation_peaks", 4),  # `make validation-peaks`: at 7.14 mm, to 24 ms
+])
+def test_a_validation_overlay_plans_the_four_series_at_its_spacings(workdir, overlay, runs):
+    # the overlay on top of the validation config: the 7.14 mm runs in a results directory of its name
     out = snakemake("-n", "--cores", "2", "--configfile", "config/config.yaml", "config/validation.yaml",
-                    "config/validation_fine.yaml", cwd=workdir)
+                    f"config/{overlay}.yaml", cwd=workdir)
     assert out.returncode == 0, out.stderr
-    assert job_counts(out.stdout + out.stderr)["simulate_impact"] == 8
-    assert "results/validation_fine/runs/Chalmers-20kg/H5m_dx7.14mm.nc" in out.stdout + out.stderr
-
-
-def test_the_peaks_overlay_plans_the_four_series_at_7mm_to_24ms(workdir):
-    # config/validation_peaks.yaml on top of the validation config (`make validation-peaks`)
-    out = snakemake("-n", "--cores", "2", "--configfile", "config/config.yaml", "config/validation.yaml",
-                    "config/validation_peaks.yaml", cwd=workdir)
-    assert out.returncode == 0, out.stderr
-    assert job_counts(out.stdout + out.stderr)["simulate_impact"] == 4
-    assert "results/validation_peaks/runs/Chalmers-10kg/H2.5m_dx7.14mm.nc" in out.stdout + out.stderr
+    assert job_counts(out.stdout + out.stderr)["simulate_impact"] == runs
+    assert f"results/{overlay}/runs/Chalmers-20kg/H5m_dx7.14mm.nc" in out.stdout + out.stderr
 
 
 @pytest.mark.parametrize("config, message", [
