@@ -222,9 +222,9 @@ def test_a_real_run_goes_through_postprocess_aggregate_and_summary(tmp_path):
     ds = sim.to_dataset()
     # the run records the materials it used, defaults filled in (the file alone could change)
     used = yaml.safe_load(ds.attrs["materials_config"])
-    assert used["materials"]["concrete"]["compressive_strength"] == 36.8e6
     concrete = used["materials"]["concrete"]
-    assert concrete["cap_hardening"] == "compaction" and concrete["compaction_modulus"] > 0  # the file's; a default
+    assert concrete["compressive_strength"] == 36.8e6 and concrete["cap_hardening"] == "compaction"  # the file's
+    assert concrete["compaction_modulus"] > 0  # a default the code filled in
     assert "law" in used["bond"]
     post = postprocess_run(ds, 5e-4, 1e-4, 1e-4)
     for name in HISTORIES:
