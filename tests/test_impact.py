@@ -114,12 +114,9 @@ def test_quarter_and_full_models_agree(tmp_path):
     assert abs(peaks["quarter"] / peaks["full"] - 1) < 0.03
 
 
-def pressed_beam_stiffness(tmp_path, surface, bars_as_concrete=False):
-    """Mid-span load over mid-height deflection (relative to the support) of the elastic S1616
-    beam pressed slowly (0.02 m/s to 0.5 mm, about five beam periods; fitted over the second
-    half), and the Timoshenko stiffness 1 / (L^3 / (48 E I) + L / (4 k G A)), k = 5/6, of the
-    gross section and of the transformed one, I + sum (n - 1) A_s y^2 over the longitudinal
-    bars (perfect bond, the stirrups left out)."""
+def pressed_beam(tmp_path, surface, bars_as_concrete=False):
+    """The elastic S1616 beam pressed slowly at mid-span (0.02 m/s to 0.5 mm, about five beam
+    periods): the simulation, its dataset and its materials file."""
     v, end = 0.02, 0.025
     materials = elastic_materials(tmp_path, bars_as_concrete)
     case = impact_case(materials=str(materials), loading="displacement_control",
@@ -128,8 +125,19 @@ def pressed_beam_stiffness(tmp_path, surface, bars_as_concrete=False):
     case.pop("drop_height")
     sim = ImpactSimulation(case)
     sim.run(progress=False)
-    ds = sim.to_dataset()
-    late = ds.time.values > end / 2
+    return sim, sim.to_dataset(), materials
+
+
+def late_half(ds):
+    return ds.time.values > float(ds.time[-1]) / 2
+
+
+def pressed_beam_stiffness(sim, ds, materials):
+    """Mid-span load over mid-height deflection (relative to the support) of a pressed beam,
+    fitted over the second half, and the Timoshenko stiffness 1 / (L^3 / (48 E I) + L / (4 k G
+    A)), k = 5/6, of the gross section and of the transformed one, I + sum (n - 1) A_s y^2
+    over the longitudinal bars (perfect bond, the stirrups left out)."""
+    late = late_half(ds)
     k = np.polyfit(ds.midspan_deflection_mid_height.values[late], ds.impact_force.values[late], 1)[0]
     L, b, h = sim.spec["span"], sim.spec["width"], sim.spec["depth"]
     mats = load_yaml(materials)["materials"]
@@ -146,24 +154,63 @@ def pressed_beam_stiffness(tmp_path, surface, bars_as_concrete=False):
     return k, timoshenko(b * h ** 3 / 12), timoshenko(b * h ** 3 / 12 + bars)
 
 
+ON_PRESSED_WORKER = pytest.mark.xdist_group("pressed_beam")
+
+
+@pytest.fixture(scope="module")
+def pressed_reinforced(tmp_path_factory):
+    return pressed_beam(tmp_path_factory.mktemp("pressed"), "faces")
+
+
 @pytest.mark.slow
 def test_elastic_beam_on_rollers_has_the_simply_supported_stiffness(tmp_path):
     # reference: the Timoshenko stiffness of the simply supported plain beam (the bars given
     # the concrete's E, so the gross section is exact). Tolerance 5 %: the load spreads over the
     # striker's patch, the support sits on the discrete face and the fit averages the beam's
     # vibration. Measured -1.6 % (face contact, the default)
-    k, k_gross, _ = pressed_beam_stiffness(tmp_path, "faces", bars_as_concrete=True)
+    k, k_gross, _ = pressed_beam_stiffness(*pressed_beam(tmp_path, "faces", bars_as_concrete=True))
     assert abs(k / k_gross - 1) < 0.05
 
 
+@ON_PRESSED_WORKER
 @pytest.mark.slow
-def test_reinforced_elastic_beam_has_the_transformed_section_stiffness(tmp_path):
+def test_reinforced_elastic_beam_has_the_transformed_section_stiffness(pressed_reinforced):
     # reference: the Timoshenko stiffness of the transformed section (the four D16 bars with
     # n = E_s / E_c = 6.6 add 15 % to the gross section's). Tolerance 5 %, as above. Measured
     # -1.9 %. (It read -21 % while bars of an `elastic` material yielded at zero stress: see
     # test_reinforcement.py::test_a_bar_of_an_elastic_material_stays_elastic)
-    k, _, k_transformed = pressed_beam_stiffness(tmp_path, "faces")
+    k, _, k_transformed = pressed_beam_stiffness(*pressed_reinforced)
     assert abs(k / k_transformed - 1) < 0.05
+
+
+@ON_PRESSED_WORKER
+@pytest.mark.slow
+def test_section_forces_balance_the_support_reactions(pressed_reinforced):
+    # reference: statics of the free body between the quarter-span cut and the beam end,
+    # inertia neglected (quasi-static, means over the second half): the cut's axial force
+    # equals the rollers' horizontal forces, its shear force their vertical ones, and its
+    # moment N d/2 less than R (L/2 - x) (support and hold-down rollers at their contact
+    # points on the bottom and top faces). Tolerances 1 % (forces) and 2 % (moment: the
+    # rollers' contact patch has an uncertain lever); measured -0.3 %, -0.4 % and -1.2 %. The
+    # horizontal force (2.2 kN, 7 % of the load) is the rollers' couple at the beam end.
+    sim, ds, _ = pressed_reinforced
+    late = late_half(ds)
+    cut = dict(zip(ds.section.values, sim.recorder.cuts))["quarter_span"]
+    zc = np.average(sim.particles.x[cut.layer, 2], weights=cut.area)
+    end_forces = ds.wall_force.values[late] / 2  # whole beam: two ends
+    N_ref = V_ref = M_ref = 0.0
+    for k, body in enumerate(sim.rigid):
+        if body.name.startswith(("support", "hold-down")):
+            fx, fz = end_forces[:, k, 0].mean(), end_forces[:, k, 2].mean()
+            z_touch = body.point[2] + (body.radius if body.name.startswith("support") else -body.radius)
+            N_ref, V_ref = N_ref + fx, V_ref + fz
+            M_ref += (body.point[0] - cut.x) * fz - (z_touch - zc) * fx
+    forces = {name: float(ds[f"section_{name}"].sel(section="quarter_span")[late].mean())
+              for name in ("axial_force", "shear_force", "bending_moment")}
+    assert ds.section_x.sel(section="quarter_span") == pytest.approx(sim.spec["span"] / 4, abs=sim.case["spacing"])
+    assert_allclose(forces["axial_force"], N_ref, rtol=0.01)
+    assert_allclose(forces["shear_force"], V_ref, rtol=0.01)
+    assert_allclose(forces["bending_moment"], M_ref, rtol=0.02)
 
 
 @pytest.mark.slow
@@ -173,7 +220,7 @@ def test_particle_sphere_rollers_resist_the_end_rotation(tmp_path):
     # spacing wide that resists the end rotation. The reinforced beam is more than 15 % stiffer
     # than the simply supported transformed section (measured +28.5 %); with face contact it is
     # 1.9 % softer (above)
-    k, _, k_transformed = pressed_beam_stiffness(tmp_path, "particles")
+    k, _, k_transformed = pressed_beam_stiffness(*pressed_beam(tmp_path, "particles"))
     assert k / k_transformed > 1.15
 
 

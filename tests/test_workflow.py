@@ -27,12 +27,12 @@ def test_dry_run_lists_expected_jobs(workdir):
     out = snakemake("-n", "--cores", "2", cwd=workdir)
     assert out.returncode == 0, out.stderr
     # 2 specimens x 4 drop heights x 2 spacings = 16 runs; particles per specimen and spacing;
-    # five study figures (two spacings: with convergence), one damage figure per specimen;
+    # six study figures (two spacings: with convergence), one damage figure per specimen;
     # the verification case at two spacings; the material responses; a 2DOF run per specimen
     # and drop height, their aggregate and a design chart per specimen
     assert job_counts(out.stdout + out.stderr) == {
         "generate_specimen": 4, "prepare_impact": 16, "simulate_impact": 16, "postprocess_run": 16,
-        "aggregate_study": 1, "plot_study": 5, "plot_damage": 2, "summarise_study": 1,
+        "aggregate_study": 1, "plot_study": 6, "plot_damage": 2, "summarise_study": 1,
         "reduced_impact": 8, "aggregate_reduced": 1, "design_chart": 2, "compare_with_tests": 1,
         "prepare_case": 2, "simulate_case": 2, "plot_case": 1, "plot_materials": 1, "all": 1}
 
@@ -119,8 +119,8 @@ def test_ci_study_aggregated_netcdf(ci_study):
 @pytest.mark.xdist_group("ci_study")
 def test_ci_study_figures_and_summary(ci_study):
     figures = ci_study / CI_RESULTS / "figures" / "study"
-    names = ["displacement_histories", "force_histories", "peaks", "energy_budget", "damage_S1616", "damage_S1322",
-             "comparison"]
+    names = ["displacement_histories", "force_histories", "moment_histories", "peaks", "energy_budget",
+             "damage_S1616", "damage_S1322", "comparison"]
     for name in names:
         image = matplotlib.image.imread(figures / f"{name}.png")
         assert image.shape[0] > 200 and image.shape[1] > 200 and image.std() > 0.01, name
@@ -176,7 +176,7 @@ def test_adding_a_drop_height_reruns_only_the_new_jobs(ci_study):
     # gathers all runs (aggregate, figures, summary). No specimen or old run is redone.
     assert job_counts(out.stdout + out.stderr) == {
         "prepare_impact": 2, "simulate_impact": 2, "postprocess_run": 2, "aggregate_study": 1,
-        "plot_study": 4, "plot_damage": 2, "summarise_study": 1, "reduced_impact": 2, "aggregate_reduced": 1,
+        "plot_study": 5, "plot_damage": 2, "summarise_study": 1, "reduced_impact": 2, "aggregate_reduced": 1,
         "design_chart": 2, "compare_with_tests": 1, "all": 1}
 
 

@@ -2,13 +2,13 @@
 
 An ``Assembly`` holds the bodies (particles, material table, reinforcement members, rigid
 bodies), their relations (neighbour list, corrected gradient weights, per-pair geometry) and
-the observers (probe points); the integrator (``simulation.Simulation``) advances it in time
+the observers (probe points, section cuts); the integrator (``simulation.Simulation``) advances it in time
 and the recorder (``recorder.Recorder``) measures it. ``assemble`` builds one from particles
 made by any generator: ``box_model`` fills a case's box, ``impact.ImpactSimulation`` a
 specimen's beam.
 """
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -43,6 +43,7 @@ class Assembly:
     probes: dict  # name: reference point of a recorded displacement and velocity
     solver: dict  # the case's validated solver section
     gravity: np.ndarray  # (3,) m/s^2
+    sections: dict = field(default_factory=dict)  # name: reference x of a cut whose N, V, M are recorded
 
 
 def gradient_weights(particles, nl, h, planes, correction):
@@ -64,14 +65,16 @@ def gradient_weights(particles, nl, h, planes, correction):
     return G, Gsum, G[reverse], reverse
 
 
-def assemble(particles, materials, planes, rigid, probes, solver, gravity, lattice, lines=(), bond=None):
+def assemble(particles, materials, planes, rigid, probes, solver, gravity, lattice, lines=(), bond=None,
+             sections=None):
     """Neighbours, gradient weights, material table, reinforcement, contact points and limits
     of ``particles``.
 
     ``lattice``: (lower corner, counts, steps) of the cell-centred lattice that the first
     particles fill (their faces carry the ``faces`` contact points). ``lines``: reinforcement
     lines (reinforcement.build_members) whose nodes are particles outside the SPH continuum,
-    bonded to ``materials[0]`` by the ``bond`` law."""
+    bonded to ``materials[0]`` by the ``bond`` law. ``sections``: name -> reference x of a
+    cross-section whose internal forces are recorded (section_cut.SectionCut)."""
     p = particles
     table = MaterialTable.build(materials, p.material, solver["crack_band_factor"] * p.spacing)
     h = solver["smoothing_length_ratio"] * p.spacing
@@ -103,7 +106,7 @@ def assemble(particles, materials, planes, rigid, probes, solver, gravity, latti
     E_contact = np.where(active, table.E, 0.0)  # bar nodes lie inside the concrete
     return Assembly(p, table, h, planes, active, nl, members, pairs, Gsum,
                     contact_points(solver, p, E_contact, lattice, planes), float(dt_contact), list(rigid),
-                    dict(probes), solver, np.array(gravity, dtype=float))
+                    dict(probes), solver, np.array(gravity, dtype=float), dict(sections or {}))
 
 
 def _mirror_mask(point, direction, planes, dx, key):

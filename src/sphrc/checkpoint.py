@@ -25,7 +25,7 @@ from .output import git_revision
 PARTICLE_FIELDS = ("u", "x", "v", "a", "stress", "F", "L", "J", "P", "state", "e_int", "w_av", "f_hg", "f_av",
                    "f_contact", "f_rebar", "bc_velocity")
 HISTORY_LISTS = ("probe_displacement", "probe_velocity", "wall_force", "wall_impulse", "rigid_displacement",
-                 "rigid_velocity")
+                 "rigid_velocity", "section_force")
 
 
 class CheckpointMismatch(RuntimeError):
@@ -151,7 +151,8 @@ def history_arrays(history):
         out[f"history_scalar_{k}"] = np.array(history.scalars[k])
     for k in HISTORY_LISTS:
         rows = getattr(history, k)
-        m = len(history.probe_names if k.startswith("probe") else history.wall_names)
+        names = {"probe": history.probe_names, "section": history.section_names}
+        m = len(names.get(k.split("_")[0], history.wall_names))
         out[f"history_{k}"] = np.array(rows, dtype=float).reshape(len(rows), m, 3)
     return out
 

@@ -33,13 +33,23 @@ SCALARS = {
     "min_principal_stress": ("Pa", "smallest principal stress of any particle (tension positive)"),
 }
 
+# the three internal forces of a section cut (section_cut.SectionCut.forces): name, units, long_name
+SECTION_FORCES = (
+    ("section_axial_force", "N", "axial force at the section cut, sum of sigma_xx dA (whole section, tension positive)"),
+    ("section_shear_force", "N", "shear force at the section cut, sum of sigma_xz dA (whole section)"),
+    ("section_bending_moment", "N m", "bending moment at the section cut about its current centroid "
+                                      "(whole section, sagging positive: bottom fibre in tension)"),
+)
+
 
 class History:
     """Samples appended during a run; ``to_dataset`` turns them into an xarray Dataset."""
 
-    def __init__(self, probe_names, wall_names):
+    def __init__(self, probe_names, wall_names, sections=None):
         self.probe_names = list(probe_names)
         self.wall_names = list(wall_names)
+        self.sections = dict(sections or {})  # section cut name: its reference x, m
+        self.section_names = list(self.sections)
         self.time = []
         self.scalars = {k: [] for k in SCALARS}
         self.probe_displacement = []
@@ -48,9 +58,10 @@ class History:
         self.wall_impulse = []
         self.rigid_displacement = []
         self.rigid_velocity = []
+        self.section_force = []
 
     def append(self, time, scalars, probe_displacement, probe_velocity, wall_force, wall_impulse,
-               rigid_displacement, rigid_velocity):
+               rigid_displacement, rigid_velocity, section_force=()):
         self.time.append(time)
         for k in SCALARS:
             self.scalars[k].append(scalars[k])
@@ -60,6 +71,7 @@ class History:
         self.wall_impulse.append(np.array(wall_impulse, dtype=float).reshape(-1, 3))
         self.rigid_displacement.append(np.array(rigid_displacement, dtype=float).reshape(-1, 3))
         self.rigid_velocity.append(np.array(rigid_velocity, dtype=float).reshape(-1, 3))
+        self.section_force.append(np.array(section_force, dtype=float).reshape(-1, 3))
 
     def to_dataset(self, fields=None, scale=1.0):
         """The histories as a Dataset; ``fields`` (name -> (dims, array, attrs)) adds
@@ -97,6 +109,13 @@ class History:
             for name, (dims, values, attrs) in list(data.items()):
                 if attrs["units"] in ("J", "N", "N s"):
                     data[name] = (dims, values * scale, attrs)
+        if self.section_names:  # whole-section values already: not scaled
+            coords["section"] = ("section", np.array(self.section_names, dtype=str), {"long_name": "section cut name"})
+            coords["section_x"] = ("section", np.array(list(self.sections.values()), dtype=float),
+                                   {"units": "m", "long_name": "reference x of the section cut (its particle layer)"})
+            sf = stack(self.section_force, len(self.section_names))
+            for k, (name, units, long_name) in enumerate(SECTION_FORCES):
+                data[name] = (("time", "section"), sf[:, :, k], {"units": units, "long_name": long_name})
         if fields:
             data.update(fields)
         return xr.Dataset(data, coords=coords)

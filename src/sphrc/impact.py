@@ -140,7 +140,8 @@ class ImpactSimulation(Simulation):
                                            "bond": bond})
         lo, hi = model_box(spec, c["model"])
         assembly = assemble(particles, model.materials, model.planes, rigid, probes, c["solver"], c["gravity"],
-                            (lo, *lattice_cells(lo, hi, dx)), model.reinforcement_lines(), bond)
+                            (lo, *lattice_cells(lo, hi, dx)), model.reinforcement_lines(), bond,
+                            sections={"midspan": 0.0, "quarter_span": span / 4})
         faces = c["solver"]["contact_surface"] == "faces"
         for body in rigid:  # rest every body on the discrete surface (see _place)
             _place(body, assembly.contact.X, assembly.contact.radius, c["gap"] if body.moving else 0.0,
@@ -197,6 +198,9 @@ class ImpactSimulation(Simulation):
             units="m", long_name="striker displacement (downwards positive)")
         ds["striker_velocity"] = (-ds.rigid_velocity.sel(wall="striker", component="z")).assign_attrs(
             units="m s-1", long_name="striker velocity (downwards positive)")
+        ds["midspan_moment"] = ds.section_bending_moment.sel(section="midspan", drop=True).assign_attrs(
+            units="N m", long_name="bending moment at mid-span from the stresses of the particle layer next to it "
+                                   "and the bars crossing it (whole section, sagging positive)")
         ds["elastic_energy"] = (ds.internal_energy - ds.plastic_work - ds.damage_dissipation).assign_attrs(
             units="J", long_name="recoverable strain energy: internal energy less plastic work and damage dissipation")
         if self.snapshots:

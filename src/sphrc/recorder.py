@@ -1,8 +1,9 @@
 """The recorder: what a run measures and writes.
 
 Every output interval it appends the energies, scalar measures, probe displacements and
-velocities and the rigid bodies' forces and motion to a ``history.History``; at the end (or
-at a snapshot) it gives the per-particle and per-bar-element fields with CF attributes.
+velocities, the rigid bodies' forces and motion and the internal forces of the section cuts
+(``section_cut.SectionCut``) to a ``history.History``; at the end (or at a snapshot) it
+gives the per-particle and per-bar-element fields with CF attributes.
 """
 
 import numpy as np
@@ -10,6 +11,7 @@ import numpy as np
 from . import tlsph
 from .history import History
 from .reinforcement import B_SLIP, B_TAU, E_EQPS, E_FAILED, E_SIGMA
+from .section_cut import SectionCut
 from .state import CONCRETE, P_HBAND, S_DAMAGE, S_EQPS, S_EVP, S_FAILED, S_KAPPA, S_RATE, S_WD, S_WF, S_WP
 
 
@@ -21,7 +23,10 @@ class Recorder:
         X = model.particles.X
         self.probe_index = np.array([int(np.argmin(np.linalg.norm(X - np.array(pt), axis=1)))
                                      for pt in model.probes.values()], dtype=np.int64)
-        self.history = History(list(model.probes), [r.name for r in model.rigid])
+        self.cuts = [SectionCut(X, model.particles.vol, model.active, model.particles.spacing, model.planes,
+                                model.members, x) for x in model.sections.values()]
+        self.history = History(list(model.probes), [r.name for r in model.rigid],
+                               {name: cut.x for name, cut in zip(model.sections, self.cuts)})
         mats, p = model.materials, model.particles
         self.concrete = (mats.model[p.material] == CONCRETE) & model.active
         self.band = np.where(self.concrete, mats.params[p.material, P_HBAND], 0.0)  # crack band h, m
@@ -67,7 +72,8 @@ class Recorder:
         idx = self.probe_index
         moving = [(b.center - b.start, b.velocity) if b.moving else (np.zeros(3), np.zeros(3)) for b in m.rigid]
         self.history.append(time, scal, p.x[idx] - p.X[idx], p.v[idx], wall_force.copy(), wall_impulse.copy(),
-                            [d for d, _ in moving], [v for _, v in moving])
+                            [d for d, _ in moving], [v for _, v in moving],
+                            [cut.forces(p.x, p.stress, bars) for cut in self.cuts])
 
     def particle_fields(self):
         """Per-particle fields (dimension ``particle``) of the current state, with the

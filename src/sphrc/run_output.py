@@ -13,6 +13,7 @@ HISTORIES = {
     "internal_energy": "J", "elastic_energy": "J", "plastic_work": "J", "damage_dissipation": "J",
     "viscous_work": "J", "contact_work": "J", "gravity_work": "J", "hourglass_work": "J",
     "energy_error": "J", "max_damage": "1", "max_crack_opening": "m", "open_crack_fraction": "1",
+    "midspan_moment": "N m",
 }
 
 # histories the measurements are derived from (study.measured_like, the impulse)

@@ -1,6 +1,6 @@
 """Figures of a drop-weight study (the aggregated Dataset of ``study.aggregate``), in the style
-of ``plots.STYLE``: mid-span displacement, force and reaction histories, peaks against drop
-height, energy budget, damage side views and resolution convergence. Measured values and
+of ``plots.STYLE``: mid-span displacement, force, reaction and moment histories, peaks against
+drop height, energy budget, damage side views and resolution convergence. Measured values and
 digitised histories are drawn in black where they exist."""
 
 import numpy as np
@@ -85,6 +85,28 @@ def plot_force_histories(ds, histories, png, pdf):
                 _no_data_note(a, found)
                 a.set(xlabel="time (ms)", ylabel=f"{title} (kN)", title=f"{sp}: {title}")
                 a.legend(fontsize=7)
+        _save(fig, png, pdf)
+
+
+def plot_moment_histories(ds, png, pdf):
+    """Bending moment at mid-span against time (finest spacing, one line per drop height),
+    with the section analysis' yield and ultimate moments M_y and M_u (static, no rate
+    effects) as horizontal lines."""
+    fine, colours = _finest(ds), _colours(ds)
+    with plt.rc_context(STYLE):
+        fig, ax = _panels(ds)
+        for a, sp in zip(ax[0], ds.specimen.values):
+            run0 = fine.sel(specimen=sp).isel(drop_height=0)
+            for h in ds.drop_height.values:
+                run = fine.sel(specimen=sp, drop_height=h)
+                a.plot(run.time * 1e3, run.midspan_moment / 1e3, color=colours[float(h)], lw=0.9, label=f"H = {h:g} m")
+            for var, ls, name in (("section_yield_moment", ":", "M_y"), ("section_plastic_moment", "--", "M_u")):
+                if np.isfinite(run0[var]):
+                    a.axhline(float(run0[var]) / 1e3, color="0.3", ls=ls, lw=0.8, label=f"{name} (section analysis, static)")
+            a.axhline(0.0, color="0.6", lw=0.5)
+            a.set(xlabel="time (ms)", ylabel="mid-span moment (kN m)",
+                  title=f"{sp}: mid-span moment (dx = {float(fine.spacing) * 1e3:g} mm)")
+            a.legend(fontsize=7)
         _save(fig, png, pdf)
 
 

@@ -94,7 +94,7 @@ def verification_runs(wildcards):
 
 
 def study_figures():
-    names = ["displacement_histories", "force_histories", "peaks", "energy_budget"]
+    names = ["displacement_histories", "force_histories", "moment_histories", "peaks", "energy_budget"]
     names += [f"damage_{s}" for s in SPECIMENS]
     if len(SPACINGS) > 1:
         names.append("convergence")

@@ -13,7 +13,7 @@ rule plot_study:
         png=report(f"{RESULTS}/figures/study/{{figure}}.png", caption="../report/study.rst", category="Study"),
         pdf=f"{RESULTS}/figures/study/{{figure}}.pdf",
     wildcard_constraints:
-        figure="displacement_histories|force_histories|peaks|energy_budget|convergence",
+        figure="displacement_histories|force_histories|moment_histories|peaks|energy_budget|convergence",
     log:
         f"{RESULTS}/logs/plot_study/{{figure}}.log",
     benchmark:

@@ -15,6 +15,8 @@ with xr.open_dataset(snakemake.input.study) as ds:
         study_plots.plot_displacement_histories(ds, load_histories(snakemake.input.histories), *out)
     elif figure == "force_histories":
         study_plots.plot_force_histories(ds, load_histories(snakemake.input.histories), *out)
+    elif figure == "moment_histories":
+        study_plots.plot_moment_histories(ds, *out)
     elif figure == "peaks":
         with xr.open_dataset(snakemake.input.reduced) as reduced:
             study_plots.plot_peaks(ds, load_measurements(snakemake.input.measurements), *out, reduced=reduced)
