@@ -150,6 +150,12 @@ MATERIAL_KEYS = {
 }
 
 
+def elastic_moduli(E, nu):
+    """(G, K, lambda) of isotropic elasticity: E / (2 (1 + nu)), E / (3 (1 - 2 nu)),
+    E nu / ((1 + nu) (1 - 2 nu))."""
+    return E / (2 * (1 + nu)), E / (3 * (1 - 2 * nu)), E * nu / ((1 + nu) * (1 - 2 * nu))
+
+
 def check_material(mat, where="material", spacing=None):
     """Model-specific required keys, defaults and consistency of one material (in place)."""
     from .materials import concrete_defaults
@@ -193,8 +199,7 @@ def check_material(mat, where="material", spacing=None):
         if ft >= fc:
             raise ConfigError(f"config key '{where}.tensile_strength' = {ft} is not allowed: must "
                               f"be below {where}.compressive_strength = {fc}")
-        E, nu = mat["youngs_modulus"], mat["poisson_ratio"]
-        K = E / (3 * (1 - 2 * nu))
+        K = elastic_moduli(mat["youngs_modulus"], mat["poisson_ratio"])[1]
         if mat["cap_hardening"] == "compaction" and mat["compaction_modulus"] >= K:
             raise ConfigError(f"config key '{where}.compaction_modulus' = {mat['compaction_modulus']:.4g} is not "
                               f"allowed: the crush curve's slope must be below the bulk modulus E / (3 (1 - 2 nu)) "

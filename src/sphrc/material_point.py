@@ -13,7 +13,7 @@ import copy
 import numpy as np
 import xarray as xr
 
-from .config import ConfigError, check_material, load_schema, load_yaml, validate
+from .config import ConfigError, check_material, elastic_moduli, load_schema, load_yaml, validate
 from .materials import WORK_MATRICES, MaterialTable, _update_stress
 from .state import (NSTATE, S_DAMAGE, S_DIF_C, S_DIF_T, S_EPSP, S_EQPS, S_EVP, S_FRAME, S_RATE,
                     S_SEFF, S_WD, S_WP)
@@ -168,8 +168,7 @@ def _solve_step(model, prm, st, sig, L, free, dt, E, nu, target=None):
 
 def _elastic_block(free, E, nu):
     """d sigma_f / d D_f of isotropic elasticity for the free components (times dt)."""
-    G = E / (2 * (1 + nu))
-    lam = E * nu / ((1 + nu) * (1 - 2 * nu))
+    G, _, lam = elastic_moduli(E, nu)
     C = np.zeros((len(free), len(free)))
     for r, (a, b) in enumerate(free):
         for c, (p, q) in enumerate(free):

@@ -18,7 +18,7 @@ import numpy as np
 
 from .jit import kernel
 from .concrete import CAP_COMPACTION, CAP_PRINTED, _concrete_update
-from .config import ConfigError
+from .config import ConfigError, elastic_moduli
 from .linalg3 import _hughes_winget, _rotate, _sym_eigvals
 from .state import (CONCRETE, MODEL_CODES, NPARAM, P_ALPHA, P_CAPLAW, P_CAPSCALE, P_CRATE, P_CURVE_EP, P_CURVE_S, P_E,
                     P_EPS_F, P_FC, P_FT, P_FY, P_G, P_GF, P_H, P_HBAND, P_HCAP, P_K, P_KDP,
@@ -68,9 +68,7 @@ def parameter_row(mat, spacing):
     row = np.zeros(NPARAM)
     E, nu = mat["youngs_modulus"], mat["poisson_ratio"]
     row[P_E], row[P_NU], row[P_RHO] = E, nu, mat["density"]
-    row[P_G] = E / (2 * (1 + nu))
-    row[P_LAM] = E * nu / ((1 + nu) * (1 - 2 * nu))
-    row[P_K] = E / (3 * (1 - 2 * nu))
+    row[P_G], row[P_K], row[P_LAM] = elastic_moduli(E, nu)
     if mat["model"] == "steel":
         row[P_FY] = mat["yield_strength"]
         curve = mat.get("hardening_curve")
