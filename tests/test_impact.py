@@ -102,16 +102,19 @@ def elastic_materials(tmp_path, bars_as_concrete=False):
 def test_quarter_and_full_models_agree(tmp_path):
     # acceptance: for an elastic beam struck from a low height (5 cm), the quarter and full
     # models agree on the peak mid-span deflection within 3 % (the same discrete problem:
-    # the mirror images reproduce the missing parts)
-    peaks = {}
+    # the mirror images reproduce the missing parts), and so do their peak mid-span moments
+    # (the quarter's cut doubled across the width plane, the full model's whole)
+    peaks, moments = {}, {}
     for model in ("quarter", "full"):
         case = impact_case(model=model, drop_height=0.05, materials=str(elastic_materials(tmp_path)),
                            snapshots=[], time={"end": 0.008, "output_interval": 1e-4})
         sim = ImpactSimulation(case)
         sim.run(progress=False)
-        peaks[model] = float(sim.to_dataset().midspan_displacement.max())
-    assert peaks["quarter"] > 0
+        ds = sim.to_dataset()
+        peaks[model], moments[model] = float(ds.midspan_displacement.max()), float(ds.midspan_moment.max())
+    assert peaks["quarter"] > 0 and moments["quarter"] > 0
     assert abs(peaks["quarter"] / peaks["full"] - 1) < 0.03
+    assert abs(moments["quarter"] / moments["full"] - 1) < 0.03
 
 
 def pressed_beam(tmp_path, surface, bars_as_concrete=False):
