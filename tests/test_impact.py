@@ -192,8 +192,9 @@ def test_section_forces_balance_the_support_reactions(pressed_reinforced):
     # reference: statics of the free body between the quarter-span cut and the beam end,
     # inertia neglected (quasi-static, means over the second half): the cut's axial force
     # equals the rollers' horizontal forces, its shear force their vertical ones, and its
-    # moment N d/2 less than R (L/2 - x) (support and hold-down rollers at their contact
-    # points on the bottom and top faces). Tolerances 1 % (forces) and 2 % (moment: the
+    # moment R (L/2 - x) plus the moment of their horizontal forces about the cut's centroid
+    # (support and hold-down rollers touching the bottom and top faces at their crests).
+    # Tolerances 1 % (forces) and 2 % (moment: the
     # rollers' contact patch has an uncertain lever); measured -0.3 %, -0.4 % and -1.2 %. The
     # horizontal force (2.2 kN, 7 % of the load) is the rollers' couple at the beam end.
     sim, ds, _ = pressed_reinforced

@@ -2,10 +2,10 @@
 
 An ``Assembly`` holds the bodies (particles, material table, reinforcement members, rigid
 bodies), their relations (neighbour list, corrected gradient weights, per-pair geometry) and
-the observers (probe points, section cuts); the integrator (``simulation.Simulation``) advances it in time
-and the recorder (``recorder.Recorder``) measures it. ``assemble`` builds one from particles
-made by any generator: ``box_model`` fills a case's box, ``impact.ImpactSimulation`` a
-specimen's beam.
+the observers (probe points, section cuts); the integrator (``simulation.Simulation``)
+advances it in time and the recorder (``recorder.Recorder``) measures it. ``assemble`` builds
+one from particles made by any generator: ``box_model`` fills a case's box,
+``impact.ImpactSimulation`` a specimen's beam.
 """
 
 from dataclasses import dataclass, field

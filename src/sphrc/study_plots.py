@@ -92,6 +92,10 @@ def plot_moment_histories(ds, png, pdf):
     """Bending moment at mid-span against time (finest spacing, one line per drop height),
     with the section analysis' yield and ultimate moments M_y and M_u (static, no rate
     effects) as horizontal lines."""
+    if "midspan_moment" not in ds:
+        raise ValueError("the study's histories have no 'midspan_moment': they were aggregated from runs of a "
+                         "version before the section cuts; re-run the study's runs (snakemake --forcerun "
+                         "simulate_impact)")
     fine, colours = _finest(ds), _colours(ds)
     with plt.rc_context(STYLE):
         fig, ax = _panels(ds)
