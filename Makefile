@@ -7,7 +7,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-stamp
 JOBS ?= 2
 
-.PHONY: study validation validation-peaks validation-fine report test test-quick bench lint clean clean-cache
+.PHONY: study validation validation-peaks validation-fine validation-friction report test test-quick bench lint clean clean-cache
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -28,6 +28,10 @@ validation-peaks: $(STAMP)
 # the validation study's two finest rungs (10 and 7.14 mm), about 1.5 hours on 2 cores
 validation-fine: $(STAMP)
 	$(BIN)/snakemake --profile workflow/profiles/default --configfile config/config.yaml config/validation.yaml config/validation_fine.yaml --config threads=1
+
+# the two finest rungs with crack friction 0.7 (the 2026-12-18 decision rule), about 2 hours on 2 cores
+validation-friction: $(STAMP)
+	$(BIN)/snakemake --profile workflow/profiles/default --configfile config/config.yaml config/validation.yaml config/validation_friction.yaml --config threads=1
 
 report: $(STAMP)
 	$(BIN)/snakemake --profile workflow/profiles/default --report results/report/report.html
