@@ -49,7 +49,6 @@ class History:
         self.probe_names = list(probe_names)
         self.wall_names = list(wall_names)
         self.sections = dict(sections or {})  # section cut name: its reference x, m
-        self.section_names = list(self.sections)
         self.time = []
         self.scalars = {k: [] for k in SCALARS}
         self.probe_displacement = []
@@ -59,6 +58,10 @@ class History:
         self.rigid_displacement = []
         self.rigid_velocity = []
         self.section_force = []
+
+    @property
+    def section_names(self):
+        return list(self.sections)
 
     def append(self, time, scalars, probe_displacement, probe_velocity, wall_force, wall_impulse,
                rigid_displacement, rigid_velocity, section_force=()):
