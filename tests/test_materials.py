@@ -6,7 +6,7 @@ from numpy.testing import assert_allclose
 
 from sphrc.config import ConfigError, check_material
 from sphrc.dif import compression_dif, steel_dif, tension_dif
-from sphrc.material_point import _solve_step, biaxial, confined, drive, hydrostatic, uniaxial
+from sphrc.material_point import _normal_path, _solve_step, biaxial, confined, drive, hydrostatic, uniaxial
 from sphrc.materials import MaterialTable, drucker_prager_constants
 from sphrc.state import NSTATE, S_EPSP, S_EQPS, S_EVP, S_FRAME, S_SEFF
 
@@ -435,6 +435,48 @@ def test_an_open_crack_transfers_no_lateral_stress_in_uniaxial_strain():
     assert_allclose(ds.damage.values[-1], [1.0, 0.0, 0.0], atol=1e-12)
     work = np.trapezoid(s[:, 0, 0], ds.strain.values[:, 0, 0])
     assert_allclose(float(ds.damage_dissipation[-1]), work, rtol=0.01)
+
+
+@pytest.mark.parametrize("opening", [1e-4, 2e-4])
+def test_compression_along_a_crack_opens_no_lateral_crack(opening):
+    # reference: a crack opens under tensile stress (Rankine), not under the Poisson expansion
+    # of a compression (the tensile damage of Faria, Oliver & Cervera 1998 is driven by the
+    # positive part of the effective stress). A point cracked along y (pulled to ``opening``:
+    # d_y = 0.30 / 0.65), unloaded half-way, then compressed along x with y and z stress-free:
+    # the lateral damage stays where the pull left it (1e-9). The elastic-strain driver this
+    # replaces grew it from |sigma_xx| = f_t / nu on (to 0.77 in both lateral directions for
+    # the Chalmers concrete, its strength 23 % below f'c; on this path the point solver did not
+    # converge). The lesser crack leaves the strength within 10 % of f'c (measured -2.7 %; the
+    # wider one -9.4 %: the damage lowers the confinement the effective-stress plasticity sees)
+    mat = concrete(rate_effects=NO_RATE)
+    pull = [0.0, 1.0, 0.0]
+    ds = drive(mat, [_normal_path(pull, opening, 1.0, 200, ["xx", "zz"]),
+                     _normal_path(pull, -0.5 * opening, 1.0, 200, ["xx", "zz"]),
+                     _normal_path([1.0, 0.0, 0.0], -0.004, 1.0, 800, ["yy", "zz"])], spacing=0.01)
+    d = ds.damage.values
+    assert d[400].max() > 0.25  # the pull cracked it
+    assert np.abs(d[-1] - d[400]).max() < 1e-9
+    if opening == 1e-4:
+        assert_allclose(-ds.stress.values[:, 0, 0].min(), FC, rtol=0.10)
+
+
+@pytest.mark.xfail(strict=True, reason="the plasticity sees the effective stress, whose normal component "
+                   "across an open crack is a fictitious tension (I1 > 0 switches Drucker-Prager off): "
+                   "docs/results.md, 'What the compression zone lacks'")
+def test_a_strut_between_open_cracks_is_no_stronger_than_concrete():
+    # reference: the same point uncracked, compressed along x in plane strain (z held, y
+    # stress-free), fails at 1.10 f'c (Drucker-Prager). Cracked along y first (opened 0.5 %,
+    # d_y = 1), then compressed along x with y and z held, its nominal lateral stresses stay
+    # about 0 (the crack is open), so it is a strut in near-uniaxial compression and should fail
+    # at no more than that (5 %); measured 3.96 f'c, elastic to the end
+    mat = concrete(rate_effects=NO_RATE)
+    plane = drive(mat, [_normal_path([1.0, 0.0, 0.0], -0.01, 1.0, 1000, ["yy"])], spacing=0.02)
+    strength = -plane.stress.values[:, 0, 0].min()
+    assert_allclose(strength / FC, 1.10, rtol=0.01)
+    ds = drive(mat, [_normal_path([0.0, 1.0, 0.0], 0.005, 1.0, 400, ["xx", "zz"]),
+                     _normal_path([1.0, 0.0, 0.0], -0.01, 1.0, 1000, [])], spacing=0.02)
+    assert ds.damage.values[-1, 0] > 0.99
+    assert -ds.stress.values[:, 0, 0].min() <= 1.05 * strength
 
 
 @pytest.mark.parametrize("beta", [0.0, 0.2])

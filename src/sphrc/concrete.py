@@ -19,14 +19,20 @@ TDIF (f_t) at the particle's effective strain rate.
 
 Tension (eqs. 12-13): when the largest principal effective stress first exceeds f_t, the
 principal frame is fixed as the crack frame (it co-rotates with the material spin). Along
-each crack normal n_a the equivalent strain e_a = n_a . sigma_eff . n_a / E drives a damage
-d_a in [0, 1] that never decreases:
+each crack normal n_a the elastic strain of the tensile part of the effective stress,
+
+    e_a+ = (<s_aa> - nu sum_(b != a) <s_bb>) / E,   s = the crack-frame effective stress,
+
+(<x> = max(x, 0); Faria, Oliver & Cervera 1998 drive tensile damage by the positive effective
+stress, so the Poisson expansion of a compression opens no crack) raises kappa_a, and kappa_a
+gives a damage d_a in [0, 1] that never decreases:
 
     d = 1 - e_cr (e_u - kappa) / (kappa (e_u - e_cr)),   e_cr = f_t / E,  e_u = 2 G_f / (f_t h)
 
 i.e. linear softening from f_t to zero over a crack band h = particle spacing, so that the
-energy dissipated per unit crack area is G_f at any resolution; e_a is the elastic normal
-strain along n_a (C^-1 sigma_eff). The stiffness is degraded symmetrically, sigma = Phi C Phi e
+energy dissipated per unit crack area is G_f at any resolution (in uniaxial tension e_a+ is
+the elastic strain, the lateral effective stresses being tensile). The stress uses the
+elastic normal strains e_a along n_a (C^-1 sigma_eff). The stiffness is degraded symmetrically, sigma = Phi C Phi e
 in the crack frame with Phi = diag(phi_a), phi_a = sqrt(1 - d_a), the normal part acting on
 the opening strain only (a closed crack, e_a <= 0, carries compression; see _degrade): a fully
 open crack transfers neither normal stress nor the Poisson stress of its own opening, and
@@ -216,8 +222,12 @@ def _concrete_update(prm, st, sig, D, Q, rate, dt, out, work):
     phi_old = work[6, 1]
     phi = work[6, 2]
     for a in range(3):
-        if eps[a] > st[S_KAPPA + a]:
-            st[S_KAPPA + a] = eps[a]
+        drive = max(loc[a, a], 0.0)  # e_a+: the tensile part's elastic strain
+        for b in range(3):
+            if b != a:
+                drive -= nu * max(loc[b, b], 0.0)
+        if drive / E > st[S_KAPPA + a]:
+            st[S_KAPPA + a] = drive / E
         phi_old[a] = np.sqrt(1.0 - st[S_DAMAGE + a])
         st[S_DAMAGE + a] = max(_softening_damage(st[S_KAPPA + a], e_cr, e_u), st[S_DAMAGE + a])
         phi[a] = np.sqrt(1.0 - st[S_DAMAGE + a])
