@@ -32,12 +32,12 @@ gives a damage d_a in [0, 1] that never decreases:
 i.e. linear softening from f_t to zero over a crack band h = particle spacing, so that the
 energy dissipated per unit crack area is G_f at any resolution (in uniaxial tension e_a+ is
 the elastic strain, the lateral effective stresses being tensile). The stress uses the
-elastic normal strains e_a along n_a (C^-1 sigma_eff). The stiffness is degraded symmetrically, sigma = Phi C Phi e
-in the crack frame with Phi = diag(phi_a), phi_a = sqrt(1 - d_a), the normal part acting on
-the opening strain only (a closed crack, e_a <= 0, carries compression; see _degrade): a fully
-open crack transfers neither normal stress nor the Poisson stress of its own opening, and
-the damage dissipation psi(d_old) - psi(d_new) at fixed strain equals the stress work less
-the stored energy. Optionally (``crack_friction`` mu > 0) a closed crack carries the shear it
+elastic normal strains e_a along n_a (C^-1 sigma_eff): the stiffness is degraded
+symmetrically, sigma = Phi C Phi e in the crack frame with Phi = diag(phi_a),
+phi_a = sqrt(1 - d_a), the normal part acting on the opening strain only (a closed crack,
+e_a <= 0, carries compression; see _degrade): a fully open crack transfers neither normal
+stress nor the Poisson stress of its own opening, and the damage dissipation
+psi(d_old) - psi(d_new) at fixed strain equals the stress work less the stored energy. Optionally (``crack_friction`` mu > 0) a closed crack carries the shear it
 lost to damage back by Coulomb friction, up to mu times the compression across it
 (_crack_friction); its slip work counts as plastic work.
 """
