@@ -24,7 +24,7 @@ validation: $(STAMP)
 # overlays on the validation study, one thread per run (config/validation_OVERLAY.yaml):
 #   validation-peaks     the 7.14 mm rung to 24 ms (the peaks' convergence), about 1.3 hours on 2 cores
 #   validation-fine      the two finest rungs (10 and 7.14 mm), about 1.5 hours on 2 cores
-#   validation-friction  the two finest rungs with crack friction 0.7 (the 2026-12-18 decision rule), about 2 hours
+#   validation-friction  the two finest rungs with crack friction 0.7 (the 2026-12-18 decision rule), about 1.5 hours
 VALIDATION_OVERLAYS := validation-peaks validation-fine validation-friction
 $(VALIDATION_OVERLAYS): validation-%: $(STAMP)
 	$(BIN)/snakemake --profile workflow/profiles/default --configfile config/config.yaml config/validation.yaml config/validation_$*.yaml --config threads=1

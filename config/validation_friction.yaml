@@ -4,8 +4,8 @@
 # "Why the beams are too soft"), all four series at both rungs. Give it on top of the validation
 # config, `make validation-friction`, i.e. `snakemake --profile workflow/profiles/default
 # --configfile config/config.yaml config/validation.yaml config/validation_friction.yaml
-# --config threads=1`. About 2 hours on 2 cores (not yet run as a whole: the rule's runs were
-# made one by one, Series 2 and 4 at 10 mm only).
+# --config threads=1`. Run as a whole on 2026-12-21 (code 3117ccb): 1 h 32 min on 2 cores with
+# the test suite beside it for half an hour; it did not meet the rule (docs/validation.md).
 study:
   name: "Validation with crack friction 0.7: Chalmers 2018 drop-weight beams, first drops"
   spacings: [0.01, 0.00714]
