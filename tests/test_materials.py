@@ -241,15 +241,16 @@ def random_paths(seed, n=6, compressive=True):
 
 
 def test_returned_stresses_satisfy_yield_conditions():
-    # every returned effective stress lies inside DP (compression side) and the cap, within
-    # 1e-6 f'c (round-off of the closed-form returns; the cap solve is to 1e-12 h')
+    # every returned stress lies inside DP (compression side) and the cap, within 1e-6 f'c
+    # (round-off of the closed-form returns, the cap solve to 1e-12 h' and the cutting plane of
+    # cracked points to 1e-10 k). The paths crack most points (d > 0 on 310-399 of 401 rows):
+    # there the stress that must lie inside is the one carried, not the effective one
     mat = concrete(rate_effects=NO_RATE)
     alpha, k = drucker_prager_constants(mat)
     on_dp = on_cap = 0
     for segs in random_paths(3):
         ds = drive(mat, segs, spacing=0.01)
-        # plasticity acts on the effective (undamaged) stress; DP on its compression side
-        s = ds.effective_stress.values
+        s = ds.stress.values
         i1 = np.trace(s, axis1=1, axis2=2)
         dev = s - i1[:, None, None] / 3 * np.eye(3)
         q = np.sqrt(1.5 * (dev ** 2).sum(axis=(1, 2)))
@@ -437,38 +438,44 @@ def test_an_open_crack_transfers_no_lateral_stress_in_uniaxial_strain():
     assert_allclose(float(ds.damage_dissipation[-1]), work, rtol=0.01)
 
 
-@pytest.mark.parametrize("opening", [1e-4, 2e-4])
-def test_compression_along_a_crack_opens_no_lateral_crack(opening):
+@pytest.mark.parametrize("opening,strain", [(1e-4, -0.004), (2e-4, -0.0012)])
+def test_compression_along_a_crack_opens_no_lateral_crack(opening, strain):
     # reference: a crack opens under tensile stress (Rankine), not under the Poisson expansion
     # of a compression (the tensile damage of Faria, Oliver & Cervera 1998 is driven by the
     # positive part of the effective stress). A point cracked along y (pulled to ``opening``:
     # d_y = 0.30 / 0.65), unloaded half-way, then compressed along x with y and z stress-free:
     # the lateral damage stays where the pull left it (1e-9). The elastic-strain driver this
     # replaces grew it from |sigma_xx| = f_t / nu on (to 0.77 in both lateral directions for
-    # the Chalmers concrete, its strength 23 % below f'c; on this path the point solver did not
-    # converge). The lesser crack leaves the strength within 10 % of f'c (measured -2.7 %; the
-    # wider one -9.4 %: the damage lowers the confinement the effective-stress plasticity sees)
+    # the Chalmers concrete, its strength 23 % below f'c). The plasticity sees the stress
+    # carried, here uniaxial, so the lesser crack leaves the strength at f'c (1e-6). The wider
+    # one is compressed to 0.88 f'c only: at f'c its own crack grows again (d_y 0.653 -> 0.654,
+    # the effective stress across it, (lam + 2G)(1 - phi) e_y, being driven by the compression
+    # through the degraded Poisson coupling) and the point solver cannot hold y stress-free on
+    # that softening branch; in a beam that crack would open further (named in docs/method.md)
     mat = concrete(rate_effects=NO_RATE)
     pull = [0.0, 1.0, 0.0]
     ds = drive(mat, [_normal_path(pull, opening, 1.0, 200, ["xx", "zz"]),
                      _normal_path(pull, -0.5 * opening, 1.0, 200, ["xx", "zz"]),
-                     _normal_path([1.0, 0.0, 0.0], -0.004, 1.0, 800, ["yy", "zz"])], spacing=0.01)
+                     _normal_path([1.0, 0.0, 0.0], strain, 1.0, int(200 * strain / -0.001), ["yy", "zz"])],
+               spacing=0.01)
     d = ds.damage.values
     assert d[400].max() > 0.25  # the pull cracked it
     assert np.abs(d[-1] - d[400]).max() < 1e-9
     if opening == 1e-4:
-        assert_allclose(-ds.stress.values[:, 0, 0].min(), FC, rtol=0.10)
+        assert_allclose(-ds.stress.values[:, 0, 0].min(), FC, rtol=1e-6)
+    else:
+        assert -ds.stress.values[:, 0, 0].min() > 0.85 * FC
 
 
-@pytest.mark.xfail(strict=True, reason="the plasticity sees the effective stress, whose normal component "
-                   "across an open crack is a fictitious tension (I1 > 0 switches Drucker-Prager off): "
-                   "docs/results.md, 'What the compression zone lacks'")
 def test_a_strut_between_open_cracks_is_no_stronger_than_concrete():
     # reference: the same point uncracked, compressed along x in plane strain (z held, y
     # stress-free), fails at 1.10 f'c (Drucker-Prager). Cracked along y first (opened 0.5 %,
     # d_y = 1), then compressed along x with y and z held, its nominal lateral stresses stay
     # about 0 (the crack is open), so it is a strut in near-uniaxial compression and should fail
-    # at no more than that (5 %); measured 3.96 f'c, elastic to the end
+    # at no more than that (5 %) and, the crack not weakening it along its plane, at no less
+    # (5 %). Measured: 0.9998 of it with the plasticity on the stress carried; 3.96 f'c, elastic
+    # to the end, when the plasticity saw the effective stress (the opening's fictitious
+    # tension across the crack made I1 > 0, which switches Drucker-Prager off)
     mat = concrete(rate_effects=NO_RATE)
     plane = drive(mat, [_normal_path([1.0, 0.0, 0.0], -0.01, 1.0, 1000, ["yy"])], spacing=0.02)
     strength = -plane.stress.values[:, 0, 0].min()
@@ -476,7 +483,7 @@ def test_a_strut_between_open_cracks_is_no_stronger_than_concrete():
     ds = drive(mat, [_normal_path([0.0, 1.0, 0.0], 0.005, 1.0, 400, ["xx", "zz"]),
                      _normal_path([1.0, 0.0, 0.0], -0.01, 1.0, 1000, [])], spacing=0.02)
     assert ds.damage.values[-1, 0] > 0.99
-    assert -ds.stress.values[:, 0, 0].min() <= 1.05 * strength
+    assert_allclose(-ds.stress.values[:, 0, 0].min(), strength, rtol=0.05)
 
 
 @pytest.mark.parametrize("beta", [0.0, 0.2])

@@ -1,6 +1,7 @@
 """Concrete: Drucker-Prager with a plane cap and orthotropic tensile damage (paper section 3).
 
-Plasticity acts on the effective (undamaged) stress sigma_eff (model-assumptions §3):
+Plasticity acts on the effective (undamaged) stress sigma_eff of an uncracked particle
+(model-assumptions §3) and on the stress a cracked one carries (_cracked_return):
 
     f_DP = q + alpha I1 / 3 - k,    q = sqrt(3/2 s:s)                     (eq. 8)
     f_PC = -I1 - I1h(ev_p),         I1h = h' / (1 + exp(c ev_p))          (eqs. 9-10)
@@ -40,6 +41,13 @@ stress nor the Poisson stress of its own opening, and the damage dissipation
 psi(d_old) - psi(d_new) at fixed strain equals the stress work less the stored energy. Optionally (``crack_friction`` mu > 0) a closed crack carries the shear it
 lost to damage back by Coulomb friction, up to mu times the compression across it
 (_crack_friction); its slip work counts as plastic work.
+
+In a cracked particle the damage grows first, at the step's trial strain, and the yield surfaces
+then see the degraded stress at the new damage: the effective stress across an open crack is the
+fictitious tension of its opening, which would switch Drucker-Prager off (I1 > 0) and leave a
+strut between open cracks elastic to 4 f'c. In a crack-strain decomposition the solid between
+the cracks carries the nominal stress; this is that model's yield condition on the symmetric
+degraded one.
 """
 
 import numpy as np
@@ -144,8 +152,9 @@ def _softening_damage(kappa, e_cr, e_u):
 def _concrete_update(prm, st, sig, D, Q, rate, dt, out, work):
     """One step of the concrete model: ``st`` is the particle's state row (updated in place),
     ``sig`` the current (damaged) stress, D the rate of deformation, Q the step's incremental
-    rotation (the crack frame and the effective stress co-rotate with it); ``work`` (7, 3, 3)
-    scratch."""
+    rotation (the crack frame and the effective stress co-rotate with it); ``work`` (9, 3, 3)
+    scratch. An uncracked particle returns its effective stress (_return_map); a cracked one
+    the stress it carries (_cracked_return)."""
     E, G, K, lam = prm[P_E], prm[P_G], prm[P_K], prm[P_LAM]
     fcu = prm[P_FC] / 1e6
     cdif = _cdif(rate, fcu) if prm[P_CRATE] > 0 else 1.0
@@ -155,6 +164,7 @@ def _concrete_update(prm, st, sig, D, Q, rate, dt, out, work):
     k = prm[P_KDP] * cdif
     hcap = prm[P_HCAP] * cdif
     ft = prm[P_FT] * tdif
+    beta = prm[P_SHEAR]
     # elastic trial of the effective stress with the Jaumann rate
     seff = st[S_SEFF:S_SEFF + 9].reshape((3, 3))
     trd = D[0, 0] + D[1, 1] + D[2, 2]
@@ -164,35 +174,44 @@ def _concrete_update(prm, st, sig, D, Q, rate, dt, out, work):
         for b in range(3):
             tr[a, b] += dt * 2.0 * G * D[a, b]
         tr[a, a] += dt * lam * trd
-    i1_tr = tr[0, 0] + tr[1, 1] + tr[2, 2]
-    s_tr = work[1]
-    for a in range(3):
-        for b in range(3):
-            s_tr[a, b] = tr[a, b] - (i1_tr / 3.0 if a == b else 0.0)
-    new = work[2]
-    _return_map(s_tr, i1_tr, st[S_EVP], G, K, prm[P_ALPHA], k, int(prm[P_CAPLAW]), hcap, prm[P_CAPSCALE], new)
-    # plastic strain increment C^-1 : (trial - new), plastic work with the returned stress
-    i1 = new[0, 0] + new[1, 1] + new[2, 2]
-    dev = (i1_tr - i1) / (3.0 * K)
-    deps_p = work[3]
-    for a in range(3):
-        for b in range(3):
-            d = (tr[a, b] - new[a, b]) / (2.0 * G)
-            if a == b:
-                d = (tr[a, b] - i1_tr / 3.0 - new[a, b] + i1 / 3.0) / (2.0 * G) + dev / 3.0
-            deps_p[a, b] = d
-            st[S_EPSP + 3 * a + b] += d
-    st[S_EVP] += dev
-    for a in range(3):
-        for b in range(3):
-            seff[a, b] = new[a, b]
-    # tension: crack initiation, frame co-rotation, damage growth and degradation
     frame = st[S_FRAME:S_FRAME + 9].reshape((3, 3))
-    if st[S_CRACKED] == 0.0:
-        if _sym_eigvals(new)[0] > ft:  # cheap closed form; the eigenvectors only on initiation
-            _sym_eig(new, work[4, 0], frame)  # allocates, but only once per particle
-            st[S_CRACKED] = 1.0
-    else:  # crack normals co-rotate: n <- Q n (rows of frame)
+    loc = work[5]
+    deps_p = work[3]
+    initiated = st[S_CRACKED] == 0.0
+    if initiated:
+        i1_tr = tr[0, 0] + tr[1, 1] + tr[2, 2]
+        s_tr = work[1]
+        for a in range(3):
+            for b in range(3):
+                s_tr[a, b] = tr[a, b] - (i1_tr / 3.0 if a == b else 0.0)
+        new = work[2]
+        _return_map(s_tr, i1_tr, st[S_EVP], G, K, prm[P_ALPHA], k, int(prm[P_CAPLAW]), hcap, prm[P_CAPSCALE], new)
+        # plastic strain increment C^-1 : (trial - new)
+        i1 = new[0, 0] + new[1, 1] + new[2, 2]
+        dev = (i1_tr - i1) / (3.0 * K)
+        for a in range(3):
+            for b in range(3):
+                d = (tr[a, b] - new[a, b]) / (2.0 * G)
+                if a == b:
+                    d = (tr[a, b] - i1_tr / 3.0 - new[a, b] + i1 / 3.0) / (2.0 * G) + dev / 3.0
+                deps_p[a, b] = d
+                st[S_EPSP + 3 * a + b] += d
+        st[S_EVP] += dev
+        for a in range(3):
+            for b in range(3):
+                seff[a, b] = new[a, b]
+        # crack initiation: cheap closed form; the eigenvectors only on initiation
+        if _sym_eigvals(new)[0] <= ft:
+            for a in range(3):
+                for b in range(3):
+                    out[a, b] = new[a, b]
+            st[S_WP] += _contract(new, deps_p)
+            return
+        _sym_eig(new, work[4, 0], frame)  # allocates, but only once per particle
+        st[S_CRACKED] = 1.0
+        _rotate(new, frame, loc)  # loc = frame sigma_eff frame^T
+    else:
+        # crack normals co-rotate: n <- Q n (rows of frame)
         rotated = work[4]
         for a in range(3):
             for b in range(3):
@@ -200,44 +219,25 @@ def _concrete_update(prm, st, sig, D, Q, rate, dt, out, work):
         for a in range(3):
             for b in range(3):
                 frame[a, b] = rotated[a, b]
-    if st[S_CRACKED] == 0.0:
-        for a in range(3):
-            for b in range(3):
-                out[a, b] = new[a, b]
-        st[S_WP] += _contract(new, deps_p)
-        return
-    # effective stress in the crack frame: loc = frame sigma_eff frame^T, and the elastic
-    # normal strains e_a = C^-1 sigma_eff along the crack normals
-    loc = work[5]
-    _rotate(new, frame, loc)
-    nu = prm[P_NU]
-    eps = work[6, 0]
+        _rotate(tr, frame, loc)
+    # damage at fixed strain first, so that the plasticity then sees the stress carried
+    _grow_damage(prm, st, loc, ft, work[6])
+    nom, dep, dep_global = work[2], work[8], work[4]
+    dev = _cracked_return(loc, work[6, 2], E, prm[P_NU], lam, G, beta, prm[P_ALPHA], k, int(prm[P_CAPLAW]),
+                          hcap, prm[P_CAPSCALE], st[S_EVP], nom, work[7], work[1], dep, work[6, 0])
+    st[S_EVP] += dev
+    st[S_WP] += _contract(nom, dep)
+    _rotate(dep, frame.T, dep_global)
+    _rotate(loc, frame.T, seff)
     for a in range(3):
-        eps[a] = (loc[a, a] - nu * (loc[0, 0] + loc[1, 1] + loc[2, 2] - loc[a, a])) / E
-    e_cr = ft / E
-    # the config rejects crack bands beyond the static snap-back limit; a large TDIF could still
-    # push e_u below e_cr (at 2.4 x f_t for h > 0.28 m with the default concrete): then the
-    # softening is as steep as it can be and dissipates less than G_f
-    e_u = max(2.0 * prm[P_GF] / (ft * prm[P_HBAND]), 1.0000001 * e_cr)
-    phi_old = work[6, 1]
-    phi = work[6, 2]
-    for a in range(3):
-        drive = max(loc[a, a], 0.0)  # e_a+: the tensile part's elastic strain
         for b in range(3):
-            if b != a:
-                drive -= nu * max(loc[b, b], 0.0)
-        if drive / E > st[S_KAPPA + a]:
-            st[S_KAPPA + a] = drive / E
-        phi_old[a] = np.sqrt(1.0 - st[S_DAMAGE + a])
-        st[S_DAMAGE + a] = max(_softening_damage(st[S_KAPPA + a], e_cr, e_u), st[S_DAMAGE + a])
-        phi[a] = np.sqrt(1.0 - st[S_DAMAGE + a])
-    # damage dissipation: the strain energy released at fixed strain, psi(d_old) - psi(d_new)
-    beta = prm[P_SHEAR]
+            st[S_EPSP + 3 * a + b] += dep_global[a, b]
+    # the stress carried: the degraded stiffness, and friction on closed cracks
+    eps, phi = work[6, 0], work[6, 2]
+    _normal_strains(loc, E, prm[P_NU], eps)
     mu = prm[P_FRICTION]
     slip = st[S_SLIP:S_SLIP + 3]
-    st[S_WD] += _degraded_energy(loc, eps, phi_old, lam, G, beta) - _degraded_energy(loc, eps, phi, lam, G, beta)
     if mu > 0.0:
-        st[S_WD] += _friction_energy(loc, phi_old, beta, G, slip) - _friction_energy(loc, phi, beta, G, slip)
         eff = work[1]  # the effective shear in the crack frame, before _degrade overwrites it
         for a in range(3):
             for b in range(3):
@@ -248,8 +248,129 @@ def _concrete_update(prm, st, sig, D, Q, rate, dt, out, work):
         st[S_WF] += wf
         st[S_WP] += wf
     _rotate(loc, frame.T, out)  # back to the global frame: frame^T loc frame (a view, no copy)
-    # plastic work with the stress the material actually carries (the degraded one)
-    st[S_WP] += _contract(out, deps_p)
+    if initiated:  # the plastic work of the initiating step, with the stress carried
+        st[S_WP] += _contract(out, deps_p)
+
+
+@kernel()
+def _grow_damage(prm, st, loc, ft, vec):
+    """Damage growth at fixed strain, ``loc`` the effective stress in the crack frame: kappa_a
+    from the tensile part's elastic strain e_a+, d_a from _softening_damage, and the strain
+    energy released, psi(d_old) - psi(d_new) (with the friction elements' when mu > 0), added
+    to the damage dissipation. ``vec`` rows: e_a (C^-1 sigma_eff), phi_old, phi."""
+    E, nu, lam, G, beta = prm[P_E], prm[P_NU], prm[P_LAM], prm[P_G], prm[P_SHEAR]
+    eps, phi_old, phi = vec[0], vec[1], vec[2]
+    _normal_strains(loc, E, nu, eps)
+    e_cr = ft / E
+    # the config rejects crack bands beyond the static snap-back limit; a large TDIF could still
+    # push e_u below e_cr (at 2.4 x f_t for h > 0.28 m with the default concrete): then the
+    # softening is as steep as it can be and dissipates less than G_f
+    e_u = max(2.0 * prm[P_GF] / (ft * prm[P_HBAND]), 1.0000001 * e_cr)
+    for a in range(3):
+        drive = max(loc[a, a], 0.0)  # e_a+: the tensile part's elastic strain
+        for b in range(3):
+            if b != a:
+                drive -= nu * max(loc[b, b], 0.0)
+        if drive / E > st[S_KAPPA + a]:
+            st[S_KAPPA + a] = drive / E
+        phi_old[a] = np.sqrt(1.0 - st[S_DAMAGE + a])
+        st[S_DAMAGE + a] = max(_softening_damage(st[S_KAPPA + a], e_cr, e_u), st[S_DAMAGE + a])
+        phi[a] = np.sqrt(1.0 - st[S_DAMAGE + a])
+    st[S_WD] += _degraded_energy(loc, eps, phi_old, lam, G, beta) - _degraded_energy(loc, eps, phi, lam, G, beta)
+    if prm[P_FRICTION] > 0.0:
+        slip = st[S_SLIP:S_SLIP + 3]
+        st[S_WD] += _friction_energy(loc, phi_old, beta, G, slip) - _friction_energy(loc, phi, beta, G, slip)
+
+
+@kernel(inline="always")
+def _normal_strains(loc, E, nu, eps):
+    """Elastic normal strains e_a = C^-1 sigma along the axes of ``loc`` (isotropic C)."""
+    for a in range(3):
+        eps[a] = (loc[a, a] - nu * (loc[0, 0] + loc[1, 1] + loc[2, 2] - loc[a, a])) / E
+
+
+@kernel()
+def _degraded_tangent(n, eps, phi, lam, G, beta, out):
+    """out = D : n, D the stiffness of _degrade at fixed damage and crack state (crack frame):
+    (D n)_aa = g_a' sum_b C_ab g_b' n_bb with g_a' = phi_a (open, e_a > 0) or 1 (closed), and
+    (D n)_ab = max(phi_a phi_b, beta) 2G n_ab."""
+    for a in range(3):
+        s = 0.0
+        for b in range(3):
+            s += (lam + 2.0 * G if a == b else lam) * (phi[b] if eps[b] > 0.0 else 1.0) * n[b, b]
+        out[a, a] = (phi[a] if eps[a] > 0.0 else 1.0) * s
+        for b in range(3):
+            if a != b:
+                out[a, b] = _shear_factor(phi[a], phi[b], beta) * 2.0 * G * n[a, b]
+
+
+@kernel()
+def _cracked_return(loc, phi, E, nu, lam, G, beta, alpha, k, law, hcap, scale, ev_n, nom, n, dn, dep, eps):
+    """Plasticity of a cracked particle on the stress it carries (crack frame, in place).
+
+    ``loc``: the trial effective stress; on return C (e - de_p). The yield surfaces see the
+    degraded stress nom = _degrade(loc) at the damage of the step's start, not the effective
+    one, whose normal component across an open crack is the fictitious tension of the opening
+    (in a crack-strain decomposition the solid between the cracks carries the nominal stress).
+    Cutting-plane return (Ortiz & Simo 1986) with the degraded stiffness D (_degraded_tangent):
+
+        dlambda = f / (n : D : n + H),   nom -= dlambda D : n,   de_p += dlambda n,
+
+    n = df/dsigma (DP: 3 s / 2q + alpha / 3 I, on compression-side states I1 < 0 as in
+    _return_map; cap: -I, H = 3 x its hardening slope), the most violated surface first, until
+    both hold to 1e-10 k. Without damage D = C and one step is the radial return. ``nom`` holds
+    the returned stress, ``dep`` de_p; returns its volumetric part."""
+    for a in range(3):
+        for b in range(3):
+            dep[a, b] = 0.0
+    ev = ev_n
+    for _ in range(20):  # passes: a crack that the flow opens or closes changes D
+        _normal_strains(loc, E, nu, eps)
+        for a in range(3):
+            for b in range(3):
+                nom[a, b] = loc[a, b]
+        _degrade(nom, eps, phi, lam, G, beta)
+        steps = 0
+        for _ in range(100):
+            i1 = nom[0, 0] + nom[1, 1] + nom[2, 2]
+            for a in range(3):
+                for b in range(3):
+                    n[a, b] = nom[a, b] - (i1 / 3.0 if a == b else 0.0)
+            q = np.sqrt(1.5 * _contract(n, n))
+            f_dp = q + alpha * i1 / 3.0 - k if i1 < 0.0 else 0.0
+            f_cap = -i1 - _cap_i1h(law, hcap, scale, ev)
+            if max(f_dp, f_cap) <= 1e-10 * k:
+                break
+            hard = 0.0
+            if f_dp >= f_cap:
+                f = f_dp
+                for a in range(3):
+                    for b in range(3):
+                        n[a, b] *= 1.5 / q
+                    n[a, a] += alpha / 3.0
+            else:
+                f = f_cap
+                for a in range(3):
+                    for b in range(3):
+                        n[a, b] = -1.0 if a == b else 0.0
+                hard = 3.0 * _cap_slope(law, hcap, scale, ev)
+            _degraded_tangent(n, eps, phi, lam, G, beta, dn)
+            stiff = _contract(n, dn) + hard
+            if stiff <= 0.0:
+                break
+            dl = f / stiff
+            tr = dl * (n[0, 0] + n[1, 1] + n[2, 2])
+            for a in range(3):
+                for b in range(3):
+                    nom[a, b] -= dl * dn[a, b]
+                    dep[a, b] += dl * n[a, b]
+                    loc[a, b] -= 2.0 * G * dl * n[a, b]
+                loc[a, a] -= lam * tr
+            ev += tr
+            steps += 1
+        if steps == 0:
+            break
+    return ev - ev_n
 
 
 @kernel(inline="always")

@@ -118,9 +118,9 @@ class MaterialTable:
         return cls(model, params, params[index, P_E], c[index])
 
 
-# 3x3 scratch matrices the point-wise update needs: its own 3, then the model's (concrete 7,
+# 3x3 scratch matrices the point-wise update needs: its own 3, then the model's (concrete 9,
 # steel 2)
-WORK_MATRICES = 3 + 7
+WORK_MATRICES = 3 + 9
 
 
 @kernel()
