@@ -5,6 +5,7 @@ import pytest
 
 from sphrc.dif import compression_dif
 from sphrc.simulation import Simulation
+from sphrc.state import S_DAMAGE
 
 pytestmark = pytest.mark.slow  # compressed cube and steel bar runs
 
@@ -16,7 +17,8 @@ def compressed_cube(material, rate, strain, n=6, dx=0.01):
     by the top particle layer moving at rate * height; lateral faces free. Returns the
     history of the mean axial stress and mean von Mises stress of the particles away from
     the loading layer (the driven layer and the one below carry the one-sided boundary
-    stresses of the platen, as in a laboratory test one measures away from it)."""
+    stresses of the platen, as in a laboratory test one measures away from it), and the share
+    of those particles with a crack past d = 0.5 (any direction)."""
     H = n * dx
     case = {
         "geometry": {"lower": [0, 0, 0], "upper": [H, H, H], "spacing": dx},
@@ -35,15 +37,16 @@ def compressed_cube(material, rate, strain, n=6, dx=0.01):
     }
     sim = Simulation(case)
     away = sim.particles.X[:, 2] < H - 2 * dx
-    axial, mises = [], []
+    axial, mises, split = [], [], []
     while sim.time < strain / rate:
         sim.step()
+        split.append((sim.particles.state[away, S_DAMAGE:S_DAMAGE + 3].max(axis=1) > 0.5).mean())
         s = sim.particles.stress[away]
         dev = s - np.trace(s, axis1=1, axis2=2)[:, None, None] / 3 * np.eye(3)
         axial.append(s[:, 2, 2].mean())
         mises.append(np.sqrt(1.5 * (dev ** 2).sum(axis=(1, 2))).mean())
     sim.record()
-    return np.array(axial), np.array(mises), sim
+    return np.array(axial), np.array(mises), np.array(split), sim
 
 
 @pytest.fixture(scope="module")
@@ -52,9 +55,10 @@ def concrete_peaks():
     for rates_on in (False, True):
         mat = {"model": "concrete", "compressive_strength": FC,
                "rate_effects": {"compression": rates_on, "tension": rates_on}}
-        axial, _, sim = compressed_cube(mat, 10.0, 0.004)
+        axial, _, split, sim = compressed_cube(mat, 10.0, 0.004)
         assert np.isfinite(sim.particles.stress).all()
         out[rates_on] = -axial.min()
+        out[("before splitting", rates_on)] = -axial[split < 0.5].min()
         out[("history", rates_on)] = sim.history.to_dataset()
     return out
 
@@ -70,7 +74,13 @@ def test_concrete_cube_peak_is_fc(concrete_peaks):
 def test_concrete_cube_rate_effect_is_cdif(concrete_peaks):
     # reference: with rate effects on, the strength scales by CDIF at the applied 10/s
     # (eq. 14: 1.4297); the ratio of the two peaks removes the block effects. Tolerance 2 %.
-    ratio = concrete_peaks[True] / concrete_peaks[False]
+    # The peaks are read before the block splits (fewer than half of its particles cracked
+    # past d = 0.5), as a cylinder's strength is: once the cracked particles carry their
+    # compression (2026-12-21), the split rate-on block hardens again to 1.46 f'c by 0.4 %
+    # strain, its particles' own rate (median 39/s, the splitting's lateral opening) raising
+    # their CDIF to 1.66 on average (docs/results.md). Measured: 0.998 of CDIF before splitting
+    # (0.996 with the plasticity on the effective stress, when the split block did not harden)
+    ratio = concrete_peaks[("before splitting", True)] / concrete_peaks[("before splitting", False)]
     assert abs(ratio / float(compression_dif(10.0, 42.0)) - 1) < 0.02
 
 
@@ -81,7 +91,7 @@ def test_steel_block_yields_at_fy():
     mat = {"model": "steel", "density": 7850.0, "youngs_modulus": 2e11, "poisson_ratio": 0.3,
            "yield_strength": 426e6, "hardening_modulus": 0.0, "fracture_strain": 0.2,
            "rate_effects": {"yield": False}}
-    axial, mises, _ = compressed_cube(mat, 10.0, 0.006)
+    axial, mises, _, _ = compressed_cube(mat, 10.0, 0.006)
     assert abs(mises[-20:].mean() / 426e6 - 1) < 0.01
     assert abs(-axial[-20:].mean() / 426e6 - 1) < 0.03
 
