@@ -309,17 +309,19 @@ def _cracked_return(loc, phi, E, nu, lam, G, beta, alpha, k, law, hcap, scale, e
     """Plasticity of a cracked particle on the stress it carries (crack frame, in place).
 
     ``loc``: the trial effective stress; on return C (e - de_p). The yield surfaces see the
-    degraded stress nom = _degrade(loc) at the damage of the step's start, not the effective
-    one, whose normal component across an open crack is the fictitious tension of the opening
-    (in a crack-strain decomposition the solid between the cracks carries the nominal stress).
-    Cutting-plane return (Ortiz & Simo 1986) with the degraded stiffness D (_degraded_tangent):
+    degraded stress nom = _degrade(loc) at the damage ``phi`` (already grown this step), not
+    the effective one, whose normal component across an open crack is the fictitious tension of
+    the opening (in a crack-strain decomposition the solid between the cracks carries the
+    nominal stress). Cutting-plane return (Ortiz & Simo 1986) with the degraded stiffness D
+    (_degraded_tangent):
 
         dlambda = f / (n : D : n + H),   nom -= dlambda D : n,   de_p += dlambda n,
 
     n = df/dsigma (DP: 3 s / 2q + alpha / 3 I, on compression-side states I1 < 0 as in
     _return_map; cap: -I, H = 3 x its hardening slope), the most violated surface first, until
-    both hold to 1e-10 k. Without damage D = C and one step is the radial return. ``nom`` holds
-    the returned stress, ``dep`` de_p; returns its volumetric part."""
+    both hold to 1e-10 k; repeated from _degrade(loc) when the flow has opened or closed a
+    crack (up to 20 passes). Without damage D = C and one step is the radial return. ``nom``
+    holds the returned stress, ``dep`` de_p; returns its volumetric part."""
     for a in range(3):
         for b in range(3):
             dep[a, b] = 0.0
