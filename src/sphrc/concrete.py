@@ -177,8 +177,8 @@ def _concrete_update(prm, st, sig, D, Q, rate, dt, out, work):
     frame = st[S_FRAME:S_FRAME + 9].reshape((3, 3))
     loc = work[5]
     deps_p = work[3]
-    initiated = st[S_CRACKED] == 0.0
-    if initiated:
+    uncracked = st[S_CRACKED] == 0.0  # at the step's start
+    if uncracked:
         i1_tr = tr[0, 0] + tr[1, 1] + tr[2, 2]
         s_tr = work[1]
         for a in range(3):
@@ -248,7 +248,7 @@ def _concrete_update(prm, st, sig, D, Q, rate, dt, out, work):
         st[S_WF] += wf
         st[S_WP] += wf
     _rotate(loc, frame.T, out)  # back to the global frame: frame^T loc frame (a view, no copy)
-    if initiated:  # the plastic work of the initiating step, with the stress carried
+    if uncracked:  # it cracked this step: the plastic work of its return, with the stress carried
         st[S_WP] += _contract(out, deps_p)
 
 
