@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
+from sphrc.concrete import _cracked_return, _return_map
 from sphrc.config import ConfigError, check_material
 from sphrc.dif import compression_dif, steel_dif, tension_dif
 from sphrc.material_point import _normal_path, _solve_step, biaxial, confined, drive, hydrostatic, uniaxial
@@ -259,10 +260,39 @@ def test_returned_stresses_satisfy_yield_conditions():
         f_cap = -i1 - 2.5 * FC / (1 + np.exp(ds.volumetric_plastic_strain.values))
         assert (f_dp <= 1e-6 * FC).all()
         assert (f_cap <= 1e-6 * FC).all()
+        assert float(ds.unconverged_returns[-1]) == 0  # and the return says so
         on_dp += int((np.abs(f_dp) < 1e-6 * FC).sum())
         on_cap += int((np.abs(f_cap) < 1e-6 * FC).sum())
     # the paths really load both surfaces
     assert on_dp > 50 and on_cap > 50, (on_dp, on_cap)
+
+
+def test_cracked_return_reports_whether_it_converged():
+    # an undamaged point (phi = 1, D = C): the cutting plane is the radial return, so it must
+    # give the closed-form _return_map's stress (reference, to 1e-9 relative) and report
+    # convergence; a cap softening faster than the elastic stiffness (H < -n:C:n = -9K) has no
+    # return (the step would snap back): it must report failure and leave the stress as it was
+    E, nu = 30e9, 0.2
+    G, K, lam = E / (2 * (1 + nu)), E / (3 * (1 - 2 * nu)), E * nu / ((1 + nu) * (1 - 2 * nu))
+    alpha, k = drucker_prager_constants(concrete(rate_effects=NO_RATE))
+    trial = np.diag([-80e6, -20e6, -10e6]) + 5e6 * (np.ones((3, 3)) - np.eye(3))
+    i1 = np.trace(trial)
+    ref = np.empty((3, 3))
+    _return_map(trial - i1 / 3 * np.eye(3), i1, 0.0, G, K, alpha, k, 0, 2.5 * FC, 1.0, ref)
+    scratch = [np.empty((3, 3)) for _ in range(4)]
+    loc = trial.copy()
+    _, converged = _cracked_return(loc, np.ones(3), E, nu, lam, G, 0.1, alpha, k, 0, 2.5 * FC, 1.0, 0.0,
+                                   scratch[0], scratch[1], scratch[2], scratch[3], np.empty(3))
+    assert converged
+    assert np.abs(ref - trial).max() > 0.1 * FC  # the trial really was outside DP
+    assert_allclose(scratch[0], ref, rtol=0, atol=1e-9 * FC)
+    hydro = -100e6 * np.eye(3)  # beyond the cap -I1 <= 2.5 f'c / 2 at ev_p = 0
+    loc = hydro.copy()
+    # printed law I1h = h' / (1 + exp(c ev)), hardening H = 3 h' c / 4 at ev = 0: c = -1e4 gives -5.25 x 9K
+    _, converged = _cracked_return(loc, np.ones(3), E, nu, lam, G, 0.1, alpha, k, 0, 2.5 * FC, -1e4, 0.0,
+                                   scratch[0], scratch[1], scratch[2], scratch[3], np.empty(3))
+    assert not converged
+    assert_allclose(loc, hydro, rtol=0, atol=0)
 
 
 def test_damage_never_decreases():

@@ -57,7 +57,7 @@ from .dif import _cdif, _tdif
 from .linalg3 import _contract, _rotate, _sym_eig, _sym_eigvals
 from .state import (P_ALPHA, P_CAPLAW, P_CAPSCALE, P_CRATE, P_E, P_FC, P_FT, P_G, P_GF, P_HBAND, P_HCAP,
                     P_FRICTION, P_K, P_KDP, P_LAM, P_NU, P_SHEAR, P_TRATE, S_CRACKED, S_DAMAGE, S_DIF_C, S_DIF_T,
-                    S_EPSP, S_EVP, S_FRAME, S_KAPPA, S_SEFF, S_SLIP, S_WD, S_WF, S_WP)
+                    S_EPSP, S_EVP, S_FRAME, S_KAPPA, S_SEFF, S_SLIP, S_UNCONVERGED, S_WD, S_WF, S_WP)
 
 
 CAP_PRINTED, CAP_COMPACTION = 0, 1  # ``cap_hardening`` codes
@@ -223,8 +223,11 @@ def _concrete_update(prm, st, sig, D, Q, rate, dt, out, work):
     # damage at fixed strain first, so that the plasticity then sees the stress carried
     _grow_damage(prm, st, loc, ft, work[6])
     nom, dep, dep_global = work[2], work[8], work[4]
-    dev = _cracked_return(loc, work[6, 2], E, prm[P_NU], lam, G, beta, prm[P_ALPHA], k, int(prm[P_CAPLAW]),
-                          hcap, prm[P_CAPSCALE], st[S_EVP], nom, work[7], work[1], dep, work[6, 0])
+    dev, converged = _cracked_return(loc, work[6, 2], E, prm[P_NU], lam, G, beta, prm[P_ALPHA], k,
+                                     int(prm[P_CAPLAW]), hcap, prm[P_CAPSCALE], st[S_EVP], nom, work[7], work[1],
+                                     dep, work[6, 0])
+    if not converged:
+        st[S_UNCONVERGED] += 1.0
     st[S_EVP] += dev
     st[S_WP] += _contract(nom, dep)
     _rotate(dep, frame.T, dep_global)
@@ -321,11 +324,14 @@ def _cracked_return(loc, phi, E, nu, lam, G, beta, alpha, k, law, hcap, scale, e
     _return_map; cap: -I, H = 3 x its hardening slope), the most violated surface first, until
     both hold to 1e-10 k; repeated from _degrade(loc) when the flow has opened or closed a
     crack (up to 20 passes). Without damage D = C and one step is the radial return. ``nom``
-    holds the returned stress, ``dep`` de_p; returns its volumetric part."""
+    holds the returned stress, ``dep`` de_p; returns its volumetric part and whether the last
+    pass found the stress inside both surfaces (False: the passes or steps ran out, or the
+    tangent lost its stiffness, and the stress is left where the return stopped)."""
     for a in range(3):
         for b in range(3):
             dep[a, b] = 0.0
     ev = ev_n
+    converged = False
     for _ in range(20):  # passes: a crack that the flow opens or closes changes D
         _normal_strains(loc, E, nu, eps)
         for a in range(3):
@@ -333,6 +339,7 @@ def _cracked_return(loc, phi, E, nu, lam, G, beta, alpha, k, law, hcap, scale, e
                 nom[a, b] = loc[a, b]
         _degrade(nom, eps, phi, lam, G, beta)
         steps = 0
+        inside = False
         for _ in range(100):
             i1 = nom[0, 0] + nom[1, 1] + nom[2, 2]
             for a in range(3):
@@ -342,6 +349,7 @@ def _cracked_return(loc, phi, E, nu, lam, G, beta, alpha, k, law, hcap, scale, e
             f_dp = q + alpha * i1 / 3.0 - k if i1 < 0.0 else 0.0
             f_cap = -i1 - _cap_i1h(law, hcap, scale, ev)
             if max(f_dp, f_cap) <= 1e-10 * k:
+                inside = True
                 break
             hard = 0.0
             if f_dp >= f_cap:
@@ -371,8 +379,9 @@ def _cracked_return(loc, phi, E, nu, lam, G, beta, alpha, k, law, hcap, scale, e
             ev += tr
             steps += 1
         if steps == 0:
+            converged = inside
             break
-    return ev - ev_n
+    return ev - ev_n, converged
 
 
 @kernel(inline="always")

@@ -29,6 +29,8 @@ SCALARS = {
     "min_volumetric_plastic_strain": ("1", "most negative volumetric plastic strain (compaction)"),
     "max_bar_strain": ("1", "largest axial strain of any reinforcement element"),
     "bar_strain_jump": ("1", "largest axial-strain difference between neighbouring elements of one bar"),
+    "unconverged_returns": ("1", "particle-steps whose return of a cracked concrete particle ended off its "
+                                 "yield surfaces (cumulative)"),
     "max_principal_stress": ("Pa", "largest principal stress of any particle (tension positive)"),
     "min_principal_stress": ("Pa", "smallest principal stress of any particle (tension positive)"),
 }

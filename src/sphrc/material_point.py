@@ -16,7 +16,7 @@ import xarray as xr
 from .config import ConfigError, check_material, elastic_moduli, load_schema, load_yaml, validate
 from .materials import WORK_MATRICES, MaterialTable, _update_stress
 from .state import (NSTATE, S_DAMAGE, S_DIF_C, S_DIF_T, S_EPSP, S_EQPS, S_EVP, S_FRAME, S_RATE,
-                    S_SEFF, S_WD, S_WP)
+                    S_SEFF, S_UNCONVERGED, S_WD, S_WP)
 
 AXES = {"xx": (0, 0), "yy": (1, 1), "zz": (2, 2), "xy": (0, 1), "xz": (0, 2), "yz": (1, 2)}
 
@@ -182,7 +182,7 @@ def _elastic_block(free, E, nu):
 def _sample(t, sig, eps, st):
     return (t, sig.copy(), st[S_SEFF:S_SEFF + 9].reshape(3, 3).copy(), eps.copy(), st[S_EPSP:S_EPSP + 9].reshape(3, 3).copy(), st[S_EVP],
             st[S_EQPS], st[S_DAMAGE:S_DAMAGE + 3].copy(), st[S_DIF_C], st[S_DIF_T], st[S_RATE],
-            st[S_WP], st[S_WD])
+            st[S_WP], st[S_WD], st[S_UNCONVERGED])
 
 
 def _dataset(rows, mat):
@@ -203,6 +203,8 @@ def _dataset(rows, mat):
             "strain_rate": ("time", np.array(cols[10]), {"units": "s-1", "long_name": "effective strain rate"}),
             "plastic_work": ("time", np.array(cols[11]), {"units": "J m-3", "long_name": "plastic work per unit volume"}),
             "damage_dissipation": ("time", np.array(cols[12]), {"units": "J m-3", "long_name": "damage dissipation per unit volume"}),
+            "unconverged_returns": ("time", np.array(cols[13]), {"units": "1", "long_name": "steps whose return of "
+                                    "the cracked point ended off its yield surfaces (cumulative)"}),
         },
         coords={"time": ("time", t, {"units": "s", "long_name": "time"})},
     )

@@ -12,7 +12,7 @@ from . import tlsph
 from .history import History
 from .reinforcement import B_SLIP, B_TAU, E_EQPS, E_FAILED, E_SIGMA
 from .section_cut import SectionCut
-from .state import CONCRETE, P_HBAND, S_DAMAGE, S_EQPS, S_EVP, S_FAILED, S_KAPPA, S_RATE, S_WD, S_WF, S_WP
+from .state import CONCRETE, P_HBAND, S_DAMAGE, S_EQPS, S_EVP, S_FAILED, S_KAPPA, S_RATE, S_UNCONVERGED, S_WD, S_WF, S_WP
 
 
 class Recorder:
@@ -61,6 +61,7 @@ class Recorder:
         scal.update(plastic_work=float(st[:, S_WP] @ p.vol) + (bars.plastic_work() if bars else 0.0),
                     damage_dissipation=float(st[:, S_WD] @ p.vol),
                     friction_dissipation=float(st[:, S_WF] @ p.vol),
+                    unconverged_returns=float(st[:, S_UNCONVERGED].sum()),
                     max_damage=float(st[:, S_DAMAGE:S_DAMAGE + 3].max()),
                     max_crack_opening=float(self.crack_opening().max()),
                     open_crack_fraction=self.open_crack_fraction(),

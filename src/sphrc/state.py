@@ -56,6 +56,7 @@ STATE = (
     ("S_WD", 1, "damage dissipation per unit volume, J/m^3"),
     ("S_SLIP", 3, "frictional slip strain across the cracks, crack-frame pairs (0, 1), (0, 2), (1, 2)"),
     ("S_WF", 1, "crack-friction work per unit volume (part of S_WP), J/m^3"),
+    ("S_UNCONVERGED", 1, "steps whose return of a cracked particle ended off its yield surfaces"),
 )
 
 
