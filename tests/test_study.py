@@ -59,6 +59,15 @@ def test_measurements_of_analytic_signals():
     assert float(ds.peak_reached) == 1.0
     rising = postprocess_run(synthetic_run().isel(time=slice(0, 501)), end=0.04, interval=1e-4, residual_window=0.01)
     assert float(rising.peak_reached) == 0.0  # cut at 5 ms, before the 8 ms peak
+    # a record twice the window whose window starts before the peak has no residual: cut at
+    # 15 ms, the 7.5 ms window would hold the 8 ms peak and the fall from it; cut at 18 ms,
+    # the 9 ms window starts after the peak and the residual is read (the fall ends at 12 ms)
+    early = postprocess_run(synthetic_run().isel(time=slice(0, 1501)), end=0.04, interval=1e-4,
+                            residual_window=0.0075)
+    assert np.isnan(float(early.residual_midspan_displacement))
+    late = postprocess_run(synthetic_run().isel(time=slice(0, 1801)), end=0.04, interval=1e-4,
+                           residual_window=0.009)
+    assert np.isfinite(float(late.residual_midspan_displacement))
 
 
 @pytest.mark.parametrize("breach,expect", [

@@ -119,7 +119,9 @@ def postprocess_run(ds, end, interval, residual_window, measurement=None):
         out[name] = ("time", values, dict(source.attrs))
     complete = str(ds.attrs.get("status", "complete")) == "complete"
     tail = w.where(ds.time >= t_run[-1] - residual_window, drop=True)
-    long_enough = complete and t_run[-1] >= 2 * residual_window
+    # a residual needs a record twice the window, and a window that starts after the peak
+    long_enough = (complete and t_run[-1] >= 2 * residual_window
+                   and t_run[-1] - residual_window > t_run[int(np.argmax(w.values))])
     reaction = ds.support_reaction
 
     def scalar(value, units, long_name):
@@ -130,7 +132,8 @@ def postprocess_run(ds, end, interval, residual_window, measurement=None):
         time_to_peak_displacement=scalar(t_run[int(np.argmax(w.values))], "s", "time of the largest mid-span deflection"),
         residual_midspan_displacement=scalar(tail.mean() if long_enough else np.nan, "m",
                                              f"mean mid-span deflection over the last {residual_window:g} s "
-                                             "(NaN if the run stopped early or is shorter than twice that)"),
+                                             "(NaN if the run stopped early, is shorter than twice that, or "
+                                             "the window starts before the peak)"),
         residual_oscillation=scalar((tail.max() - tail.min()) / 2 if long_enough else np.nan, "m",
                                     "half the peak-to-peak mid-span deflection in the residual window"),
         peak_impact_force=scalar(f.max(), "N", f"largest impact force ({f.attrs.get('long_name', 'contact force')})"),
