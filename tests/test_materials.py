@@ -269,7 +269,7 @@ def test_returned_stresses_satisfy_yield_conditions():
 
 def test_cracked_return_reports_whether_it_converged():
     # an undamaged point (phi = 1, D = C): the cutting plane is the radial return, so it must
-    # give the closed-form _return_map's stress (reference, to 1e-9 relative) and report
+    # give the closed-form _return_map's stress (reference, to 1e-9 f'c: round-off) and report
     # convergence; a cap softening faster than the elastic stiffness (H < -n:C:n = -9K) has no
     # return (the step would snap back): it must report failure and leave the stress as it was
     E, nu = 30e9, 0.2

@@ -119,9 +119,9 @@ def postprocess_run(ds, end, interval, residual_window, measurement=None):
         out[name] = ("time", values, dict(source.attrs))
     complete = str(ds.attrs.get("status", "complete")) == "complete"
     tail = w.where(ds.time >= t_run[-1] - residual_window, drop=True)
+    peak = int(np.argmax(w.values))
     # a residual needs a record twice the window, and a window that starts after the peak
-    long_enough = (complete and t_run[-1] >= 2 * residual_window
-                   and t_run[-1] - residual_window > t_run[int(np.argmax(w.values))])
+    long_enough = complete and t_run[-1] >= 2 * residual_window and t_run[-1] - residual_window > t_run[peak]
     reaction = ds.support_reaction
 
     def scalar(value, units, long_name):
@@ -129,7 +129,7 @@ def postprocess_run(ds, end, interval, residual_window, measurement=None):
 
     out.update(
         peak_midspan_displacement=scalar(w.max(), "m", "largest mid-span deflection"),
-        time_to_peak_displacement=scalar(t_run[int(np.argmax(w.values))], "s", "time of the largest mid-span deflection"),
+        time_to_peak_displacement=scalar(t_run[peak], "s", "time of the largest mid-span deflection"),
         residual_midspan_displacement=scalar(tail.mean() if long_enough else np.nan, "m",
                                              f"mean mid-span deflection over the last {residual_window:g} s "
                                              "(NaN if the run stopped early, is shorter than twice that, or "
@@ -161,7 +161,7 @@ def postprocess_run(ds, end, interval, residual_window, measurement=None):
         steps=scalar(ds.attrs["steps"], "1", "time steps taken"),
         wall_time=scalar(ds.attrs["wall_time_s"], "s", "wall-clock time of the time loop"),
         complete=scalar(complete, "1", "1 if the run reached its end time, 0 if it stopped early"),
-        peak_reached=scalar(int(np.argmax(w.values)) < len(t_run) - 1, "1",
+        peak_reached=scalar(peak < len(t_run) - 1, "1",
                             "1 if the deflection peaked before the last sample (0: still rising; the "
                             "peak is a lower bound)"),
     )
