@@ -15,8 +15,10 @@ states (trial I1 < 0); otherwise it would cap the effective stress of an open cr
 the fracture energy. The returns are a radial return on DP with
 dlambda = f_trial / (3G + K alpha^2), a purely volumetric return on the cap (the scalar
 consistency equation solved by safeguarded Newton, its slope being eq. (11)'s hardening
-term), and at their corner the cap's I1 with q on DP. Strengths scale with CDIF (k, h') and
-TDIF (f_t) at the particle's effective strain rate.
+term), and at their corner the cap's I1 with q on DP. Strengths scale with CDIF (k, h') at
+the rate of compression, -min(eig D), and TDIF (f_t) at the rate of extension, max(eig D), each
+clipped at 0: the rates of the uniaxial tests the DIF laws come from, so that a crack opening
+sideways does not raise the compressive strength of the particle it splits.
 
 Tension (eqs. 12-13): when the largest principal effective stress first exceeds f_t, the
 principal frame is fixed as the crack frame (it co-rotates with the material spin). Along
@@ -149,16 +151,17 @@ def _softening_damage(kappa, e_cr, e_u):
 
 
 @kernel()
-def _concrete_update(prm, st, sig, D, Q, rate, dt, out, work):
+def _concrete_update(prm, st, sig, D, Q, rate_c, rate_t, dt, out, work):
     """One step of the concrete model: ``st`` is the particle's state row (updated in place),
     ``sig`` the current (damaged) stress, D the rate of deformation, Q the step's incremental
-    rotation (the crack frame and the effective stress co-rotate with it); ``work`` (9, 3, 3)
+    rotation (the crack frame and the effective stress co-rotate with it), ``rate_c`` and
+    ``rate_t`` the rates of compression and extension (1/s) for CDIF and TDIF; ``work`` (9, 3, 3)
     scratch. An uncracked particle returns its effective stress (_return_map); a cracked one
     the stress it carries (_cracked_return)."""
     E, G, K, lam = prm[P_E], prm[P_G], prm[P_K], prm[P_LAM]
     fcu = prm[P_FC] / 1e6
-    cdif = _cdif(rate, fcu) if prm[P_CRATE] > 0 else 1.0
-    tdif = _tdif(rate, fcu) if prm[P_TRATE] > 0 else 1.0
+    cdif = _cdif(rate_c, fcu) if prm[P_CRATE] > 0 else 1.0
+    tdif = _tdif(rate_t, fcu) if prm[P_TRATE] > 0 else 1.0
     st[S_DIF_C] = cdif
     st[S_DIF_T] = tdif
     k = prm[P_KDP] * cdif

@@ -134,7 +134,7 @@ def _update_stress(model, prm, st, sig, L, dt, out, work):
         for b in range(3):
             D[a, b] = 0.5 * (L[a, b] + L[b, a])
             Wsp[a, b] = 0.5 * (L[a, b] - L[b, a])
-    e0, _, e2 = _sym_eigvals(D)
+    e0, _, e2 = _sym_eigvals(D)  # descending: e0 the fastest extension, e2 the fastest compression
     rate = max(abs(e0), abs(e2))
     st[S_RATE] = rate
     Q = work[2]
@@ -142,7 +142,7 @@ def _update_stress(model, prm, st, sig, L, dt, out, work):
     if model == STEEL:
         _steel_update(prm, st, sig, D, Q, rate, dt, out, work[3:])
     elif model == CONCRETE:
-        _concrete_update(prm, st, sig, D, Q, rate, dt, out, work[3:])
+        _concrete_update(prm, st, sig, D, Q, max(-e2, 0.0), max(e0, 0.0), dt, out, work[3:])
     else:
         _rotate(sig, Q, out)
         trd = D[0, 0] + D[1, 1] + D[2, 2]
