@@ -57,6 +57,23 @@ def test_dif_never_below_one():
         assert (f >= 1.0).all()
 
 
+def test_concrete_difs_take_the_rates_of_compression_and_extension():
+    # reference: eqs. 14-15 at the rate of the uniaxial tests they come from. A point shortened
+    # along x at 10/s while it opens along y and z at 40/s (a particle being split) gets CDIF at
+    # 10/s and TDIF at 40/s; with one rate for both (the largest |principal rate|, until
+    # 2026-12-22) its CDIF was that of 40/s, the splitting raising its compressive strength.
+    # D is diagonal, so the rates are exact: tolerance 1e-9 relative.
+    seg = {"L": np.diag([-10.0, 40.0, 40.0]), "duration": 1e-5, "steps": 4, "stress_free": []}
+    ds = drive(concrete(), [seg])
+    assert_allclose(ds.dif_compression.values[1:], compression_dif(10.0, 42.0), rtol=1e-9)
+    assert_allclose(ds.dif_tension.values[1:], tension_dif(40.0, 42.0), rtol=1e-9)
+    # pure compression: nothing extends, so TDIF stays 1
+    seg = {"L": np.diag([-10.0, -10.0, -10.0]), "duration": 1e-5, "steps": 4, "stress_free": []}
+    ds = drive(concrete(), [seg])
+    assert_allclose(ds.dif_compression.values[1:], compression_dif(10.0, 42.0), rtol=1e-9)
+    assert_allclose(ds.dif_tension.values[1:], 1.0)
+
+
 # --- concrete ------------------------------------------------------------------------------
 @pytest.mark.parametrize("rate", [1e-5, 10.0, 100.0])
 def test_uniaxial_compression_peak(rate):

@@ -5,7 +5,7 @@ import pytest
 
 from sphrc.dif import compression_dif
 from sphrc.simulation import Simulation
-from sphrc.state import S_DAMAGE
+from sphrc.state import S_DAMAGE, S_DIF_C
 
 pytestmark = pytest.mark.slow  # compressed cube and steel bar runs
 
@@ -58,7 +58,9 @@ def concrete_peaks():
         axial, _, split, sim = compressed_cube(mat, 10.0, 0.004)
         assert np.isfinite(sim.particles.stress).all()
         out[rates_on] = -axial.min()
-        out[("before splitting", rates_on)] = -axial[split < 0.5].min()
+        out[("end", rates_on)] = -axial[-1]
+        out[("split", rates_on)] = split[-1]
+        out[("cdif", rates_on)] = sim.particles.state[:, S_DIF_C].mean()
         out[("history", rates_on)] = sim.history.to_dataset()
     return out
 
@@ -67,21 +69,25 @@ def test_concrete_cube_peak_is_fc(concrete_peaks):
     # reference: uniaxial compressive strength f'c, loaded at 10/s (about 25 wave transits to
     # the peak, so inertia is small). Tolerance 5 %: unlike a uniform material point, the
     # block's dilatant (associative DP) flow is non-uniform, so some particles crack laterally
-    # (damage up to 0.7, like splitting in a cylinder test); measured peak 0.973 f'c.
+    # (damage up to 0.7, like splitting in a cylinder test); measured peak 0.972 f'c.
     assert abs(concrete_peaks[False] / FC - 1) < 0.05
 
 
 def test_concrete_cube_rate_effect_is_cdif(concrete_peaks):
     # reference: with rate effects on, the strength scales by CDIF at the applied 10/s
     # (eq. 14: 1.4297); the ratio of the two peaks removes the block effects. Tolerance 2 %.
-    # The peaks are read before the block splits (fewer than half of its particles cracked
-    # past d = 0.5), as a cylinder's strength is: once the cracked particles carry their
-    # compression (2026-12-21), the split rate-on block hardens again to 1.46 f'c by 0.4 %
-    # strain, its particles' own rate (median 39/s, the splitting's lateral opening) raising
-    # their CDIF to 1.66 on average (docs/results.md). Measured: 0.998 of CDIF before splitting
-    # (0.996 with the plasticity on the effective stress, when the split block did not harden)
-    ratio = concrete_peaks[("before splitting", True)] / concrete_peaks[("before splitting", False)]
-    assert abs(ratio / float(compression_dif(10.0, 42.0)) - 1) < 0.02
+    # Measured 0.994 of CDIF. The block splits past its peak (90 % of the particles cracked
+    # past d = 0.5 by 0.4 % strain). Until 2026-12-22 the CDIF took the largest |principal
+    # rate|, there the splitting's lateral opening (median 39/s), so the split block hardened
+    # again to 1.46 f'c, above its 1.39 f'c peak, its particles' CDIF averaging 1.66; now it
+    # softens after its peak like the rate-free block, and the CDIF it applies stays that of the
+    # compression (mean over the block 0.985 of CDIF(10/s) at the end; tolerance 3 %, the rate
+    # of compression varying from particle to particle once the block has split).
+    cdif = float(compression_dif(10.0, 42.0))
+    assert abs(concrete_peaks[True] / concrete_peaks[False] / cdif - 1) < 0.02
+    assert concrete_peaks[("split", True)] > 0.5  # the check below is of a split block
+    assert concrete_peaks[("end", True)] < concrete_peaks[True]
+    assert abs(concrete_peaks[("cdif", True)] / cdif - 1) < 0.03
 
 
 def test_steel_block_yields_at_fy():

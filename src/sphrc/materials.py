@@ -9,7 +9,9 @@ concrete.py). Every model advances its stress with the Jaumann rate
 integrated as sigma_trial = Q sigma Q^T + dt C : D with the Hughes-Winget rotation
 Q = (I - dt W / 2)^-1 (I + dt W / 2), which leaves every invariant unchanged under a rigid
 rotation, followed by the model's return mapping. The effective strain rate is the largest absolute
-principal value of D (equal to the applied rate in a uniaxial test).
+principal value of D (equal to the applied rate in a uniaxial test): steel's SDIF and the recorded
+rate. Concrete's CDIF takes the rate of compression -min(eig D), its TDIF the rate of extension
+max(eig D) (concrete.py).
 """
 
 from dataclasses import dataclass
