@@ -12,7 +12,7 @@ HISTORIES = {
     "striker_displacement": "m", "striker_velocity": "m s-1", "kinetic_energy": "J",
     "internal_energy": "J", "elastic_energy": "J", "plastic_work": "J", "damage_dissipation": "J",
     "viscous_work": "J", "contact_work": "J", "gravity_work": "J", "hourglass_work": "J",
-    "energy_error": "J", "max_damage": "1", "max_crack_opening": "m", "open_crack_fraction": "1",
+    "bond_work": "J", "energy_error": "J", "max_damage": "1", "max_crack_opening": "m", "open_crack_fraction": "1",
     "midspan_moment": "N m",
 }
 

@@ -167,6 +167,7 @@ ENERGY_PARTS = [  # label, expression on a run, colour
     ("artificial viscosity", lambda r: -r.viscous_work, "C7"),
     ("contact", lambda r: -r.contact_work, "C4"),
     ("hourglass control", lambda r: -r.hourglass_work, "C8"),
+    ("bond slip", lambda r: -r.bond_work, "C5"),
 ]
 
 
