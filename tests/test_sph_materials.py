@@ -58,6 +58,7 @@ def concrete_peaks():
         axial, _, split, sim = compressed_cube(mat, 10.0, 0.004)
         assert np.isfinite(sim.particles.stress).all()
         out[rates_on] = -axial.min()
+        out[("before splitting", rates_on)] = -axial[split < 0.5].min()
         out[("end", rates_on)] = -axial[-1]
         out[("split", rates_on)] = split[-1]
         out[("cdif", rates_on)] = sim.particles.state[:, S_DIF_C].mean()
@@ -85,6 +86,10 @@ def test_concrete_cube_rate_effect_is_cdif(concrete_peaks):
     # of compression varying from particle to particle once the block has split).
     cdif = float(compression_dif(10.0, 42.0))
     assert abs(concrete_peaks[True] / concrete_peaks[False] / cdif - 1) < 0.02
+    # the same ratio read before the block splits (fewer than half of its particles past
+    # d = 0.5), as a cylinder's strength is; tolerance 2 %, measured 0.994
+    ratio = concrete_peaks[("before splitting", True)] / concrete_peaks[("before splitting", False)]
+    assert abs(ratio / cdif - 1) < 0.02
     assert concrete_peaks[("split", True)] > 0.5  # the check below is of a split block
     assert concrete_peaks[("end", True)] < concrete_peaks[True]
     assert abs(concrete_peaks[("cdif", True)] / cdif - 1) < 0.03

@@ -10,11 +10,14 @@ import time
 from pathlib import Path
 
 import matplotlib.image
+import numpy as np
 import pandas as pd
 import pytest
 import xarray as xr
 import yaml
 from numpy.testing import assert_allclose
+
+from sphrc.study_plots import ENERGY_PARTS
 from snakemake_runs import CI_RESULTS, ROOT, copy_workflow, job_counts, snakemake
 
 
@@ -114,6 +117,14 @@ def test_ci_study_aggregated_netcdf(ci_study):
         # every run reached its end and struck the beam: a downward deflection
         assert (ds.complete == 1).all() and (ds.peak_midspan_displacement > 0).all()
         assert ds.midspan_displacement.encoding.get("zlib") or ds.midspan_displacement.encoding.get("compression")
+        # reference: the energy balance. The energy-budget figure's parts add up to the input
+        # (drop energy plus gravity work) within the run's own balance error and 0.1 % of the
+        # input; without the bond-slip work (before 2026-12-22) they fell 2.8-5.3 % short
+        parts = sum(f(ds) for _, f, _ in ENERGY_PARTS)
+        inp = ds.drop_energy + ds.gravity_work
+        gap = abs(parts - inp) - abs(ds.energy_error)
+        assert (gap.fillna(0.0) <= 1e-3 * inp.max("time")).all()
+        assert np.isfinite(parts.isel(time=-1)).all()
 
 
 @pytest.mark.slow
