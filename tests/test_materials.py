@@ -9,7 +9,7 @@ from sphrc.config import ConfigError, check_material
 from sphrc.dif import compression_dif, steel_dif, tension_dif
 from sphrc.material_point import _normal_path, _solve_step, biaxial, confined, drive, hydrostatic, uniaxial
 from sphrc.materials import MaterialTable, drucker_prager_constants
-from sphrc.state import NSTATE, S_EPSP, S_EQPS, S_EVP, S_FRAME, S_SEFF
+from sphrc.state import NSTATE, S_CRACKED, S_DAMAGE, S_EPSP, S_EQPS, S_EVP, S_FRAME, S_KAPPA, S_SEFF
 
 FC = 42e6
 CONCRETE = {"model": "concrete", "compressive_strength": FC}
@@ -617,6 +617,52 @@ def test_without_friction_a_closed_open_crack_carries_no_shear():
     G = mat["youngs_modulus"] / (2 * (1 + mat["poisson_ratio"]))
     assert np.abs(ds.stress.values[4001:, 0, 1]).max() <= 1e-9 * 2 * G * 4e-4
     assert float(ds.plastic_work[-1]) == 0.0
+
+
+def _inclined_crack_pressed_along_x(mat, degrees, strain=3e-3):
+    """A point whose crack has fully opened along the normal n = (cos a, 0, sin a) (state set
+    directly: damage 1 along n, stress-free), then compressed along x to ``strain`` with the
+    other stresses of the x-z plane free (uniaxial stress along x; xz only for an inclined
+    crack, which couples it to the normal strains: across a crack at 0 degrees it has no
+    stiffness and no load)."""
+    a = np.radians(degrees)
+    st = np.zeros(NSTATE)
+    st[S_FRAME:S_FRAME + 9] = np.array([[np.cos(a), 0, np.sin(a)], [0, 1, 0], [-np.sin(a), 0, np.cos(a)]]).ravel()
+    st[S_CRACKED], st[S_DAMAGE], st[S_KAPPA] = 1.0, 1.0, 0.02
+    seg = {"L": np.diag([-1.0, 0, 0]), "duration": strain, "steps": 500, "stress_free": ["yy", "zz"] + (["xz"] if degrees % 90 else [])}
+    return -drive(mat, [seg], spacing=0.01, state=st).stress.values[:, 0, 0]
+
+
+@pytest.mark.parametrize("degrees", [15, 30, 45, 60])
+def test_a_closed_inclined_crack_carries_compression_by_friction_up_to_the_strength(degrees):
+    # reference: Coulomb on the crack plane. Uniaxial stress s along x puts sigma_n = s cos^2 a
+    # and tau = s sin a cos a on a crack whose normal lies at a to x, so a closed crack sticks
+    # while tan a <= mu (15 and 30 degrees for mu = 0.7): the point is then as strong as intact
+    # concrete and reaches f'c, the Drucker-Prager uniaxial strength, and no more (1e-6: the
+    # friction is scaled onto the cone exactly; before 2026-12-22 the friction's shear was
+    # added after the return and the point reached 1.13 / 1.63 f'c). Beyond it (45, 60
+    # degrees) the crack slides and a single crack with no cohesion carries no stress along x
+    # (below 1e-6 f'c)
+    s = _inclined_crack_pressed_along_x(concrete(rate_effects=NO_RATE, crack_friction=0.7), degrees)
+    if np.tan(np.radians(degrees)) < 0.7:
+        assert_allclose(s.max(), FC, rtol=1e-6)
+        assert_allclose(s[-1], FC, rtol=1e-6)
+    else:
+        assert np.abs(s).max() < 1e-6 * FC
+
+
+@pytest.mark.parametrize("degrees", [0, 15, 45])
+def test_without_friction_only_a_crack_across_the_compression_carries_it(degrees):
+    # the default (no friction, no shear retention): a fully damaged crack keeps no shear even
+    # closed, so a point cracked on a normal inclined to the compression carries none of it
+    # (below 1e-6 f'c at 15 and 45 degrees), while a crack across it (0 degrees) closes and
+    # carries f'c (1e-6). The collision cracks most of a beam's compression zone on inclined
+    # normals (docs/validation.md, "When the concrete first cracks")
+    s = _inclined_crack_pressed_along_x(concrete(rate_effects=NO_RATE), degrees)
+    if degrees == 0:
+        assert_allclose(s.max(), FC, rtol=1e-6)
+    else:
+        assert np.abs(s).max() < 1e-6 * FC
 
 
 def test_material_point_examples_run_and_hold_their_confinement():

@@ -41,8 +41,8 @@ phi_a = sqrt(1 - d_a), the normal part acting on the opening strain only (a clos
 e_a <= 0, carries compression; see _degrade): a fully open crack transfers neither normal
 stress nor the Poisson stress of its own opening, and the damage dissipation
 psi(d_old) - psi(d_new) at fixed strain equals the stress work less the stored energy. Optionally (``crack_friction`` mu > 0) a closed crack carries the shear it
-lost to damage back by Coulomb friction, up to mu times the compression across it
-(_crack_friction); its slip work counts as plastic work.
+lost to damage back by Coulomb friction, up to mu times the compression across it and no
+further than the Drucker-Prager cone (_crack_friction); its slip work counts as plastic work.
 
 In a cracked particle the damage grows first, at the step's trial strain, and the yield surfaces
 then see the degraded stress at the new damage: the effective stress across an open crack is the
@@ -250,7 +250,7 @@ def _concrete_update(prm, st, sig, D, Q, rate_c, rate_t, dt, out, work):
                 eff[a, b] = loc[a, b]
     _degrade(loc, eps, phi, lam, G, beta)
     if mu > 0.0:
-        wf = _crack_friction(loc, eff, phi, st[S_DAMAGE:S_DAMAGE + 3], beta, mu, G, slip)
+        wf = _crack_friction(loc, eff, phi, st[S_DAMAGE:S_DAMAGE + 3], beta, mu, G, prm[P_ALPHA], k, slip, work[7])
         st[S_WF] += wf
         st[S_WP] += wf
     _rotate(loc, frame.T, out)  # back to the global frame: frame^T loc frame (a view, no copy)
@@ -456,7 +456,7 @@ def _friction_energy(eff, phi, beta, G, slip):
 
 
 @kernel()
-def _crack_friction(loc, eff, phi, damage, beta, mu, G, slip):
+def _crack_friction(loc, eff, phi, damage, beta, mu, G, alpha, k, slip, tc):
     """Coulomb friction across closed cracks, in place on the degraded crack-frame stress
     ``loc`` (from _degrade); returns the slip work per unit volume of the step.
 
@@ -468,11 +468,19 @@ def _crack_friction(loc, eff, phi, damage, beta, mu, G, slip):
 
     returned by slip, ds = (t_trial - t) / ((1 - f) 2G), work 2 t ds (sigma_ab and sigma_ba).
     An open crack (p = 0) carries none of it; a closed, pressed crack sticks (full shear
-    stiffness) until mu p, then slides (Coulomb; e.g. Eurocode 2 EN 1992-1-1 6.2.5)."""
+    stiffness) until mu p, then slides (Coulomb; e.g. Eurocode 2 EN 1992-1-1 6.2.5).
+
+    The friction carries no more than the solid around the crack: the plastic return
+    (_cracked_return) saw the stress without it, so where the stress with it lies outside
+    Drucker-Prager (q > k - alpha I1 / 3 on I1 < 0), all three t are scaled by the one factor
+    lambda in [0, 1) that puts it on the cone (q^2 is quadratic in lambda; I1 is unchanged),
+    the rest being slip as above. ``tc`` (3, 3) scratch."""
     w = 0.0
-    for k in range(3):
-        a, b = _pair(k)
+    for m in range(3):
+        a, b = _pair(m)
         c = 1.0 - _shear_factor(phi[a], phi[b], beta)
+        tc[0, m] = 0.0
+        tc[1, m] = c
         if c <= 0.0:
             continue
         p = 0.0
@@ -480,14 +488,47 @@ def _crack_friction(loc, eff, phi, damage, beta, mu, G, slip):
             p = -loc[a, a]
         if damage[b] > 0.0 and -loc[b, b] > p:
             p = -loc[b, b]
-        t = c * (eff[a, b] - 2.0 * G * slip[k])
+        t = c * (eff[a, b] - 2.0 * G * slip[m])
         limit = mu * p
         if abs(t) > limit:
             tn = limit if t > 0.0 else -limit
             ds = (t - tn) / (2.0 * G * c)
-            slip[k] += ds
+            slip[m] += ds
             w += 2.0 * tn * ds
             t = tn
+        tc[0, m] = t
         loc[a, b] += t
         loc[b, a] += t
+    i1 = loc[0, 0] + loc[1, 1] + loc[2, 2]
+    q_max = k - alpha * i1 / 3.0
+    if i1 >= 0.0 or q_max <= 0.0:
+        return w
+    # q^2(lambda) = 1.5 (s_aa s_aa + 2 sum_m (sigma0_m + lambda t_m)^2), sigma0 the shear without friction
+    qa = 0.0
+    qb = 0.0
+    qc = 0.0
+    for a in range(3):
+        sa = loc[a, a] - i1 / 3.0
+        qc += 1.5 * sa * sa
+    for m in range(3):
+        a, b = _pair(m)
+        s0 = loc[a, b] - tc[0, m]
+        qa += 3.0 * tc[0, m] * tc[0, m]
+        qb += 6.0 * s0 * tc[0, m]
+        qc += 3.0 * s0 * s0
+    if qa + qb + qc <= q_max * q_max or qa == 0.0:
+        return w
+    disc = qb * qb - 4.0 * qa * (qc - q_max * q_max)
+    scale = max((-qb + np.sqrt(max(disc, 0.0))) / (2.0 * qa), 0.0) if qc < q_max * q_max else 0.0
+    for m in range(3):
+        t = tc[0, m]
+        if t == 0.0:
+            continue
+        a, b = _pair(m)
+        tn = scale * t
+        ds = (t - tn) / (2.0 * G * tc[1, m])
+        slip[m] += ds
+        w += 2.0 * tn * ds
+        loc[a, b] -= t - tn
+        loc[b, a] -= t - tn
     return w

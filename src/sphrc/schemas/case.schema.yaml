@@ -126,7 +126,7 @@ properties:
         type: number
         minimum: 0
         maximum: 2
-        description: "Concrete: Coulomb friction coefficient mu of a closed crack: the shear a crack loses to damage, (1 - max(phi_a phi_b, beta)) sigma_eff_ab, is carried back by a stick-slip element up to mu times the compression across the crack (default 0: none; 0.7 is Eurocode 2's rough interface, EN 1992-1-1 6.2.5)."
+        description: "Concrete: Coulomb friction coefficient mu of a closed crack: the shear a crack loses to damage, (1 - max(phi_a phi_b, beta)) sigma_eff_ab, is carried back by a stick-slip element up to mu times the compression across the crack and within the Drucker-Prager cone (default 0: none; 0.7 is Eurocode 2's rough interface, EN 1992-1-1 6.2.5)."
       rate_effects:
         type: object
         additionalProperties: false
