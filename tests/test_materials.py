@@ -629,7 +629,8 @@ def _inclined_crack_pressed_along_x(mat, degrees, strain=3e-3):
     st = np.zeros(NSTATE)
     st[S_FRAME:S_FRAME + 9] = np.array([[np.cos(a), 0, np.sin(a)], [0, 1, 0], [-np.sin(a), 0, np.cos(a)]]).ravel()
     st[S_CRACKED], st[S_DAMAGE], st[S_KAPPA] = 1.0, 1.0, 0.02
-    seg = {"L": np.diag([-1.0, 0, 0]), "duration": strain, "steps": 500, "stress_free": ["yy", "zz"] + (["xz"] if degrees % 90 else [])}
+    free = ["yy", "zz"] + (["xz"] if degrees % 90 else [])
+    seg = {"L": np.diag([-1.0, 0, 0]), "duration": strain, "steps": 500, "stress_free": free}
     return -drive(mat, [seg], spacing=0.01, state=st).stress.values[:, 0, 0]
 
 
