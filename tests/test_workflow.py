@@ -122,9 +122,9 @@ def test_ci_study_aggregated_netcdf(ci_study):
         # input; without the bond-slip work (before 2026-12-22) they fell 2.8-5.3 % short
         parts = sum(f(ds) for _, f, _ in ENERGY_PARTS)
         inp = ds.drop_energy + ds.gravity_work
+        assert np.isfinite(parts).all() and np.isfinite(inp).all()
         gap = abs(parts - inp) - abs(ds.energy_error)
-        assert (gap.fillna(0.0) <= 1e-3 * inp.max("time")).all()
-        assert np.isfinite(parts.isel(time=-1)).all()
+        assert (gap <= 1e-3 * inp.max("time")).all()
 
 
 @pytest.mark.slow
