@@ -35,8 +35,10 @@ def onsets(case_file, after):
         for i in new:
             w, v = np.linalg.eigh(p.state[i, S_SEFF:S_SEFF + 9].reshape(3, 3))
             ft = table.params[p.material[i], P_FT]
-            rows.append((sim.time - (contact if contact is not None else sim.time), *p.X[i], *v[:, -1], w[-1] / ft))
-    return np.array(rows).reshape(-1, 8), p.X[concrete], sim.model.spec["depth"]
+            rows.append((sim.time, *p.X[i], *v[:, -1], w[-1] / ft))
+    rows = np.array(rows).reshape(-1, 8)
+    rows[:, 0] -= contact
+    return rows, p.X[concrete], sim.model.spec["depth"]
 
 
 def main(case_file, after):
