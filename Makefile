@@ -7,7 +7,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-stamp
 JOBS ?= 2
 
-.PHONY: study validation validation-peaks validation-fine validation-friction report test test-quick bench lint clean clean-cache
+.PHONY: study validation validation-peaks validation-fine validation-friction validation-rotating report test test-quick bench lint clean clean-cache
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -25,7 +25,8 @@ validation: $(STAMP)
 #   validation-peaks     the 7.14 mm rung to 24 ms (the peaks' convergence), about 1.3 hours on 2 cores
 #   validation-fine      the two finest rungs (10 and 7.14 mm), about 1.5 hours on 2 cores
 #   validation-friction  the two finest rungs with crack friction 0.7 (the 2026-12-18 decision rule), about 1.5 hours
-VALIDATION_OVERLAYS := validation-peaks validation-fine validation-friction
+#   validation-rotating  the two finest rungs with the rotating crack frame (the 2026-12-22 decision rule)
+VALIDATION_OVERLAYS := validation-peaks validation-fine validation-friction validation-rotating
 $(VALIDATION_OVERLAYS): validation-%: $(STAMP)
 	$(BIN)/snakemake --profile workflow/profiles/default --configfile config/config.yaml config/validation.yaml config/validation_$*.yaml --config threads=1
 

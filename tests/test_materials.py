@@ -666,6 +666,66 @@ def test_without_friction_only_a_crack_across_the_compression_carries_it(degrees
         assert np.abs(s).max() < 1e-6 * FC
 
 
+@pytest.mark.parametrize("degrees", [0, 15, 30, 45, 60, 75])
+def test_a_rotating_crack_carries_compression_at_any_inclination(degrees):
+    # reference: with crack_frame rotating the crack lies in the principal directions of the
+    # effective stress (Rots 1988's rotating crack), so a point that cracked on any normal and
+    # is then compressed along x turns its crack normal into the principal frame, where the
+    # closed crack carries the compression and no shear is needed: f'c, the Drucker-Prager
+    # uniaxial strength (1e-6: the return is exact), whatever the crack's inclination. The
+    # fixed frame carries none of it beyond 0 degrees (test above)
+    s = _inclined_crack_pressed_along_x(concrete(rate_effects=NO_RATE, crack_frame="rotating"), degrees)
+    assert_allclose(s.max(), FC, rtol=1e-6)
+
+
+def _strain_turned_after_cracking(frame, steps=720, dt=1e-4):
+    """Pulled along x past f_t (uniaxial stress, d_x = 0.72), then the total strain's
+    principal axes turned by 180 degrees about y at fixed principal values (no spin), back to
+    the strain of the pull's end. Returns the damage before and after the turn, the stress
+    work over the turn, the stored energy 1/2 sigma : eps at its start and the stresses at its
+    start and end."""
+    mat = concrete(rate_effects=NO_RATE, crack_frame=frame)
+    pull = uniaxial(1.0, 2.5e-4, 500)
+    e0 = drive(mat, [pull]).strain.values[-1]
+    segs = [pull]
+    for a, b in zip(np.linspace(0.0, np.pi, steps + 1)[:-1], np.linspace(0.0, np.pi, steps + 1)[1:]):
+        turned = []
+        for t in (a, b):
+            R = np.array([[np.cos(t), 0.0, np.sin(t)], [0.0, 1.0, 0.0], [-np.sin(t), 0.0, np.cos(t)]])
+            turned.append(R @ e0 @ R.T)
+        segs.append({"L": (turned[1] - turned[0]) / dt, "duration": dt, "steps": 1})
+    ds = drive(mat, segs)
+    sig, eps, d = ds.stress.values[500:], ds.strain.values[500:], ds.damage.values
+    work = np.einsum("kij,kij->", 0.5 * (sig[1:] + sig[:-1]), np.diff(eps, axis=0))
+    return d[500], d[-1], work, 0.5 * np.einsum("ij,ij->", sig[0], eps[0]), sig[0], sig[-1]
+
+
+def test_a_rotating_crack_follows_a_turning_strain_without_work():
+    # reference: at fixed damage the rotating crack is elastic, sigma = d psi / d eps with psi a
+    # function of the principal strains only, so turning the principal axes at fixed principal
+    # values and back does no net work (below 1e-9 of the stored energy; measured 1e-12, the
+    # trapezoidal rule over 720 steps), grows no damage (1e-12) and ends at the same stress
+    # (1e-9 of the largest). The fixed frame is the contrast that shows the test can fail:
+    # there the turned tension reaches the uncracked normal z, cracks it (d_z 0 -> 0.72) and
+    # the turn dissipates more than the energy that was stored (measured 1.23 times)
+    d0, d1, work, stored, s0, s1 = _strain_turned_after_cracking("rotating")
+    assert d0[0] > 0.5
+    assert_allclose(d1, d0, atol=1e-12)
+    assert abs(work) < 1e-9 * stored
+    assert_allclose(s1, s0, rtol=0, atol=1e-9 * np.abs(s0).max())
+    d0, d1, work, stored, _, _ = _strain_turned_after_cracking("fixed")
+    assert d1[1] > d0[1] + 0.5
+    assert work > stored
+
+
+@pytest.mark.parametrize("key", ["crack_friction", "shear_retention"])
+def test_a_rotating_crack_refuses_shear_across_it(key):
+    # the rotating crack lies in the principal frame and carries no shear: a friction or
+    # shear-retention factor would do nothing, so it is refused, naming the key
+    with pytest.raises(ConfigError, match=f"material.{key}' = 0.5 .*crack_frame = rotating"):
+        concrete(crack_frame="rotating", **{key: 0.5})
+
+
 def test_material_point_examples_run_and_hold_their_confinement():
     # every example of examples/material_points validates and runs; the triaxial one holds
     # its lateral stresses at the configured -8.4 MPa at every step (to 1e-9 of the largest

@@ -21,7 +21,9 @@ clipped at 0: the rates of the uniaxial tests the DIF laws come from, so that a 
 sideways does not raise the compressive strength of the particle it splits.
 
 Tension (eqs. 12-13): when the largest principal effective stress first exceeds f_t, the
-principal frame is fixed as the crack frame (it co-rotates with the material spin). Along
+principal frame is fixed as the crack frame (it co-rotates with the material spin; with
+``crack_frame: rotating`` it is turned onto the principal frame of the effective stress at
+every step, each normal following its eigenvector, Rots 1988's rotating crack). Along
 each crack normal n_a the elastic strain of the tensile part of the effective stress,
 
     e_a+ = (<s_aa> - nu sum_(b != a) <s_bb>) / E,   s = the crack-frame effective stress,
@@ -56,9 +58,9 @@ import numpy as np
 
 from .jit import kernel
 from .dif import _cdif, _tdif
-from .linalg3 import _contract, _rotate, _sym_eig, _sym_eigvals
+from .linalg3 import _align_principal, _contract, _rotate, _sym_eig, _sym_eigvals
 from .state import (P_ALPHA, P_CAPLAW, P_CAPSCALE, P_CRATE, P_E, P_FC, P_FT, P_G, P_GF, P_HBAND, P_HCAP,
-                    P_FRICTION, P_K, P_KDP, P_LAM, P_NU, P_SHEAR, P_TRATE, S_CRACKED, S_DAMAGE, S_DIF_C, S_DIF_T,
+                    P_FRICTION, P_K, P_KDP, P_LAM, P_NU, P_ROTATING, P_SHEAR, P_TRATE, S_CRACKED, S_DAMAGE, S_DIF_C, S_DIF_T,
                     S_EPSP, S_EVP, S_FRAME, S_KAPPA, S_SEFF, S_SLIP, S_UNCONVERGED, S_WD, S_WF, S_WP)
 
 
@@ -223,6 +225,8 @@ def _concrete_update(prm, st, sig, D, Q, rate_c, rate_t, dt, out, work):
             for b in range(3):
                 frame[a, b] = rotated[a, b]
         _rotate(tr, frame, loc)
+        if prm[P_ROTATING] > 0.0:
+            _align_principal(loc, frame)
     # damage at fixed strain first, so that the plasticity then sees the stress carried
     _grow_damage(prm, st, loc, ft, work[6])
     nom, dep, dep_global = work[2], work[8], work[4]

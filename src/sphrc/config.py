@@ -144,7 +144,7 @@ MATERIAL_KEYS = {
                               "dp_calibration": "biaxial", "biaxial_strength_ratio": 1.16,
                               "confinement_factor": 4.1, "cap_hardening": "printed",
                               "cap_height_factor": 2.5, "cap_strain_scale": 1.0, "compaction_modulus": 7.92e9,
-                              "shear_retention": 0.0, "crack_friction": 0.0,
+                              "shear_retention": 0.0, "crack_friction": 0.0, "crack_frame": "fixed",
                               "rate_effects": {"compression": True, "tension": True}},
                  "optional": ["youngs_modulus", "tensile_strength"]},
 }
@@ -199,6 +199,12 @@ def check_material(mat, where="material", spacing=None):
         if ft >= fc:
             raise ConfigError(f"config key '{where}.tensile_strength' = {ft} is not allowed: must "
                               f"be below {where}.compressive_strength = {fc}")
+        if mat["crack_frame"] == "rotating":
+            for key in ("crack_friction", "shear_retention"):
+                if mat[key] > 0:
+                    raise ConfigError(f"config key '{where}.{key}' = {mat[key]} is not allowed with "
+                                      f"{where}.crack_frame = rotating: a rotating crack lies in the principal "
+                                      "directions and carries no shear; use 0 or crack_frame: fixed")
         K = elastic_moduli(mat["youngs_modulus"], mat["poisson_ratio"])[1]
         if mat["cap_hardening"] == "compaction" and mat["compaction_modulus"] >= K:
             raise ConfigError(f"config key '{where}.compaction_modulus' = {mat['compaction_modulus']:.4g} is not "

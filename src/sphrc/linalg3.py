@@ -96,6 +96,38 @@ def _sym_eig(a, vals, vecs):
             vecs[r, k] = v[k, order[r]]
 
 
+@kernel()
+def _align_principal(m, frame):
+    """Diagonalise the symmetric m in place by cyclic Jacobi rotations, m <- J^T m J, with the
+    rows of ``frame`` carried along (frame <- J^T frame, so m stays frame T frame^T of the same
+    T). The rows are not reordered: from a nearly diagonal m (last step's principal frame)
+    each row turns by the smallest angle, so it follows its eigenvector continuously, and one
+    sweep usually suffices. No allocation."""
+    for _ in range(50):
+        off = m[0, 1] ** 2 + m[0, 2] ** 2 + m[1, 2] ** 2
+        if off <= 1e-30 * (m[0, 0] ** 2 + m[1, 1] ** 2 + m[2, 2] ** 2) or off == 0.0:
+            break
+        for k in range(3):
+            p, q = (0, 1) if k == 0 else ((0, 2) if k == 1 else (1, 2))
+            if m[p, q] == 0.0:
+                continue
+            theta = 0.5 * (m[q, q] - m[p, p]) / m[p, q]
+            t = (1.0 if theta >= 0 else -1.0) / (abs(theta) + np.sqrt(theta * theta + 1.0))
+            c = 1.0 / np.sqrt(t * t + 1.0)
+            s = t * c
+            for r in range(3):
+                mrp, mrq = m[r, p], m[r, q]
+                m[r, p] = c * mrp - s * mrq
+                m[r, q] = s * mrp + c * mrq
+            for r in range(3):
+                mpr, mqr = m[p, r], m[q, r]
+                m[p, r] = c * mpr - s * mqr
+                m[q, r] = s * mpr + c * mqr
+                fp, fq = frame[p, r], frame[q, r]
+                frame[p, r] = c * fp - s * fq
+                frame[q, r] = s * fp + c * fq
+
+
 @kernel(inline="always")
 def _hughes_winget(Wsp, dt, Q):
     """Q = (I - S)^-1 (I + S), S = dt/2 W: the orthogonal incremental rotation of the Jaumann

@@ -160,7 +160,7 @@ def _solve_step(model, prm, st, sig, L, free, dt, E, nu, target=None):
             h = 1e-6 * max(np.abs(L).max(), 1e-12)
             jac = np.column_stack([(residual(shifted(L, h * np.eye(len(free))[k]))[0] - r) / h
                                    for k in range(len(free))])
-        L = shifted(L, np.linalg.solve(jac, -r))
+        L = shifted(L, np.linalg.lstsq(jac, -r, rcond=None)[0])  # a fully open crack: a free component of no stiffness
     else:
         raise RuntimeError("material point: stress-free components did not converge")
     return out.copy(), trial, L

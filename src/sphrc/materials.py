@@ -24,7 +24,7 @@ from .config import ConfigError, elastic_moduli
 from .linalg3 import _hughes_winget, _rotate, _sym_eigvals
 from .state import (CONCRETE, MODEL_CODES, NPARAM, P_ALPHA, P_CAPLAW, P_CAPSCALE, P_CRATE, P_CURVE_EP, P_CURVE_S, P_E,
                     P_EPS_F, P_FC, P_FT, P_FY, P_G, P_GF, P_H, P_HBAND, P_HCAP, P_K, P_KDP,
-                    P_LAM, P_NCURVE, P_NU, P_RHO, P_SHEAR, P_FRICTION, P_SRATE, P_TRATE, S_RATE, S_SEFF, STEEL)
+                    P_LAM, P_NCURVE, P_NU, P_RHO, P_SHEAR, P_FRICTION, P_ROTATING, P_SRATE, P_TRATE, S_RATE, S_SEFF, STEEL)
 from .steel import _steel_update
 
 
@@ -91,6 +91,7 @@ def parameter_row(mat, spacing):
         row[P_GF] = mat["fracture_energy"]
         row[P_SHEAR] = mat["shear_retention"]
         row[P_FRICTION] = mat["crack_friction"]
+        row[P_ROTATING] = float(mat["crack_frame"] == "rotating")
         row[P_CRATE] = float(mat["rate_effects"]["compression"])
         row[P_TRATE] = float(mat["rate_effects"]["tension"])
         limit = 2 * mat["fracture_energy"] * E / mat["tensile_strength"] ** 2

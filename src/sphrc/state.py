@@ -36,6 +36,7 @@ PARAMETERS_CONCRETE = (
     ("P_TRATE", 1, "1: tensile DIF"), ("P_HBAND", 1, "crack band width, m"),
     ("P_SHEAR", 1, "shear retention factor of a crack"),
     ("P_FRICTION", 1, "Coulomb friction coefficient of a closed crack"),
+    ("P_ROTATING", 1, "1: rotating crack frame (principal directions), 0: fixed at cracking"),
 )
 
 # state columns
