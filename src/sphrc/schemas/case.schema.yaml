@@ -129,7 +129,7 @@ properties:
         description: "Concrete: Coulomb friction coefficient mu of a closed crack: the shear a crack loses to damage, (1 - max(phi_a phi_b, beta)) sigma_eff_ab, is carried back by a stick-slip element up to mu times the compression across the crack and within the Drucker-Prager cone (default 0: none; 0.7 is Eurocode 2's rough interface, EN 1992-1-1 6.2.5)."
       crack_frame:
         enum: [fixed, rotating]
-        description: "Concrete: the directions of a particle's cracks. fixed (default): the principal frame of the effective stress when it first cracks, co-rotating with the material; shear across a crack is then degraded (shear_retention, crack_friction). rotating: the principal frame of the effective stress at every step (Rots 1988's rotating crack, coaxial stress and strain), the largest damage along the most tensile direction; no shear across a crack, so shear_retention and crack_friction must be 0."
+        description: "Concrete: the directions of a particle's cracks. fixed (default): the principal frame of the effective stress when it first cracks, co-rotating with the material; shear across a crack is then degraded (shear_retention, crack_friction). rotating: the principal frame of the effective stress at every step (Rots 1988's rotating crack, coaxial stress and strain), each crack normal following its eigenvector with its own damage; no shear across a crack, so shear_retention and crack_friction must be 0."
       rate_effects:
         type: object
         additionalProperties: false
