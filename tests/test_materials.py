@@ -678,6 +678,34 @@ def test_a_rotating_crack_carries_compression_at_any_inclination(degrees):
     assert_allclose(s.max(), FC, rtol=1e-6)
 
 
+def test_principal_alignment_diagonalises_and_turns_each_normal_least():
+    # reference: numpy.linalg.eigh. _align_principal(m, frame) with m = frame T frame^T must
+    # end with m diagonal (1e-12 of its norm) holding T's eigenvalues (1e-12) and frame rows
+    # that are T's eigenvectors (frame^T m frame = T, 1e-12); from a nearly diagonal m (T
+    # turned by 0.01 rad about z from the frame) the x and y rows turn by just that and z not at
+    # all (1e-9), so a crack normal follows its own eigenvector and does not jump to another
+    from sphrc.linalg3 import _align_principal
+
+    rng = np.random.default_rng(3)
+    a = rng.normal(size=(3, 3))
+    T = a + a.T
+    m, frame = T.copy(), np.eye(3)
+    _align_principal(m, frame)
+    norm = np.abs(T).max()
+    assert np.abs(m - np.diag(np.diag(m))).max() < 1e-12 * norm
+    assert_allclose(np.sort(np.diag(m)), np.linalg.eigvalsh(T), atol=1e-12 * norm)
+    assert_allclose(frame.T @ m @ frame, T, atol=1e-12 * norm)
+    turn = 0.01
+    c, s_ = np.cos(turn), np.sin(turn)
+    R = np.array([[c, -s_, 0.0], [s_, c, 0.0], [0.0, 0.0, 1.0]])
+    T = R @ np.diag([3.0, 1.0, -2.0]) @ R.T
+    m, frame = T.copy(), np.eye(3)
+    _align_principal(m, frame)
+    assert_allclose(np.diag(m), [3.0, 1.0, -2.0], atol=1e-12)
+    cosines = np.abs(np.einsum("ij,ij->i", frame, np.eye(3)))  # each row against where it started
+    assert_allclose(cosines, [np.cos(turn), np.cos(turn), 1.0], atol=1e-9)
+
+
 def _strain_turned_after_cracking(frame, steps=720, dt=1e-4):
     """Pulled along x past f_t (uniaxial stress, d_x = 0.72), then the total strain's
     principal axes turned by 180 degrees about y at fixed principal values (no spin), back to
