@@ -50,6 +50,8 @@ def main(case_file, after):
     print("|---|---|---|---|---|")
     t, X, n, ratio = rows[:, 0], rows[:, 1:4], rows[:, 4:7], rows[:, 7]
     mid = np.abs(X[:, 0]) < depth / 2
+    print(f"cracked before the first contact (not in the windows): {(t < 0).sum()}, of them near mid-span: "
+          f"{(mid & (t < 0)).sum()}")
     for lo, hi in zip(WINDOWS[:-1], WINDOWS[1:]):
         sel = mid & (t >= lo) & (t < hi)
         if not sel.any() and lo > t.max():
