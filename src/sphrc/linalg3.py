@@ -61,39 +61,18 @@ def _sym_eigvals(a):
 
 @kernel()
 def _sym_eig(a, vals, vecs):
-    """Eigen-decomposition of a symmetric 3x3 matrix by cyclic Jacobi rotations.
+    """Eigen-decomposition of a symmetric 3x3 matrix by cyclic Jacobi rotations
+    (_align_principal from the identity).
 
     vals (3,) in descending order; the rows of vecs (3, 3) are the unit eigenvectors."""
     m = a.copy()
-    v = np.eye(3)
-    for _ in range(50):
-        off = m[0, 1] ** 2 + m[0, 2] ** 2 + m[1, 2] ** 2
-        if off <= 1e-30 * (m[0, 0] ** 2 + m[1, 1] ** 2 + m[2, 2] ** 2) or off == 0.0:
-            break
-        for p, q in ((0, 1), (0, 2), (1, 2)):
-            if m[p, q] == 0.0:
-                continue
-            theta = 0.5 * (m[q, q] - m[p, p]) / m[p, q]
-            t = (1.0 if theta >= 0 else -1.0) / (abs(theta) + np.sqrt(theta * theta + 1.0))
-            c = 1.0 / np.sqrt(t * t + 1.0)
-            s = t * c
-            for k in range(3):  # m <- J^T m J
-                mkp, mkq = m[k, p], m[k, q]
-                m[k, p] = c * mkp - s * mkq
-                m[k, q] = s * mkp + c * mkq
-            for k in range(3):
-                mpk, mqk = m[p, k], m[q, k]
-                m[p, k] = c * mpk - s * mqk
-                m[q, k] = s * mpk + c * mqk
-            for k in range(3):  # columns of v are eigenvectors
-                vkp, vkq = v[k, p], v[k, q]
-                v[k, p] = c * vkp - s * vkq
-                v[k, q] = s * vkp + c * vkq
+    frame = np.eye(3)
+    _align_principal(m, frame)
     order = np.argsort(np.array([-m[0, 0], -m[1, 1], -m[2, 2]]))
     for r in range(3):
         vals[r] = m[order[r], order[r]]
         for k in range(3):
-            vecs[r, k] = v[k, order[r]]
+            vecs[r, k] = frame[order[r], k]
 
 
 @kernel()
