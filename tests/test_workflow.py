@@ -55,6 +55,7 @@ def test_a_study_config_can_switch_the_verification_cases_off(workdir):
     ("validation_fine", 8),  # `make validation-fine`: the four series at 10 and 7.14 mm
     ("validation_peaks", 4),  # `make validation-peaks`: at 7.14 mm, to 24 ms
     ("validation_friction", 8),  # `make validation-friction`: crack friction at 10 and 7.14 mm
+    ("validation_rotating", 8),  # `make validation-rotating`: the rotating crack frame at 10 and 7.14 mm
 ])
 def test_a_validation_overlay_plans_the_four_series_at_its_spacings(workdir, overlay, runs):
     # the overlay on top of the validation config: the 7.14 mm runs in a results directory of its name
