@@ -742,7 +742,7 @@ def test_a_rotating_crack_follows_a_turning_strain_without_work():
     assert abs(work) < 1e-9 * stored
     assert_allclose(s1, s0, rtol=0, atol=1e-9 * np.abs(s0).max())
     d0, d1, work, stored, _, _ = _strain_turned_after_cracking("fixed")
-    assert d1[1] > d0[1] + 0.5
+    assert d1[1:].max() > d0[1:].max() + 0.5  # a second crack normal (z) has cracked
     assert work > stored
 
 
