@@ -8,6 +8,7 @@ import sys
 import matplotlib
 import numpy as np
 import xarray as xr
+import yaml
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -21,9 +22,12 @@ def shares(ds):
     depth = X[:, 2].max() - X[:, 2].min() + float(ds.spacing_m)
     top = X[:, 2].max()
     d = ds.damage.values.max(axis=1)
+    support = 0.5 * yaml.safe_load(ds.attrs["specimen_config"])["span"]
     regions = {
         "under the striker (|x| < depth / 2, top half)": (np.abs(X[:, 0]) < depth / 2) & (X[:, 2] > top - depth / 2),
         "mid-span block (|x| < 2 depth)": np.abs(X[:, 0]) < 2 * depth,
+        "over the support (|x - L / 2| < depth / 2, bottom half)":
+            (np.abs(np.abs(X[:, 0]) - support) < depth / 2) & (X[:, 2] < top - depth / 2),
         "stress-free crack (d = 1)": d >= 1.0,
         "cracked, d < 1": (d > 0) & (d < 1.0),
         "uncracked": d == 0,
@@ -51,7 +55,9 @@ def main(figure, paths):
     for ax, path in zip(axes[:, 0], paths):
         ds = xr.open_dataset(path)
         parts, total = shares(ds)
-        title = f"{ds.attrs['specimen']}, H = {ds.attrs['drop_height_m']:g} m, dx = {1e3 * ds.attrs['spacing_m']:g} mm"
+        frame = yaml.safe_load(ds.attrs["materials_config"])["materials"]["concrete"].get("crack_frame", "fixed")
+        title = (f"{ds.attrs['specimen']}, H = {ds.attrs['drop_height_m']:g} m, dx = {1e3 * ds.attrs['spacing_m']:g} mm,"
+                 f" {frame} crack frame")
         print(f"{title}: viscous work {total:.1f} J of the modelled part")
         for name, value in parts.items():
             print(f"  {name}: {value:.0f} %")
