@@ -16,11 +16,12 @@ from sphrc.simulation import Simulation
 from references import STEEL
 
 
-def block(shape=(14, 6, 6), dx=0.01, correction="quadratic", hourglass=0.0):
+def block(shape=(14, 6, 6), dx=0.01, correction="quadratic", hourglass=0.0, form="ganzenmueller"):
     n = np.asarray(shape)
     case = {"geometry": {"lower": [0, 0, 0], "upper": (n * dx).tolist(), "spacing": dx},
             "material": dict(STEEL), "time": {"end": 1e-3},
             "solver": {"gradient_correction": correction, "hourglass_coefficient": hourglass,
+                       "hourglass_form": form,
                        "artificial_viscosity": {"alpha": 0.0, "beta": 0.0}}}
     return Simulation(case)
 

@@ -16,14 +16,16 @@ from sphrc.state import S_DAMAGE, S_WD
 pytestmark = pytest.mark.slow  # notched-prism fracture runs at two spacings
 
 
-def pulled_prism(dx, length=0.21, width=0.04, speed=0.02, elongation=3e-4, floor=0.0, frame="fixed"):
+def pulled_prism(dx, length=0.21, width=0.04, speed=0.02, elongation=3e-4, floor=0.0, frame="fixed",
+                 form="ganzenmueller"):
     case = {"geometry": {"lower": [0, 0, 0], "upper": [length, width, width], "spacing": dx},
             "material": {"model": "concrete", "compressive_strength": 42e6, "crack_frame": frame,
                          "rate_effects": {"compression": False, "tension": False}},
             "fixed": [{"lower": [0, 0, 0], "upper": [dx, width, width], "velocity": [0.0, None, None]},
                       {"lower": [length - dx, 0, 0], "upper": [length, width, width],
                        "velocity": [speed, None, None]}],
-            "solver": {"artificial_viscosity": {"alpha": 0.0, "beta": 0.0}, "hourglass_damage_floor": floor},
+            "solver": {"artificial_viscosity": {"alpha": 0.0, "beta": 0.0}, "hourglass_damage_floor": floor,
+                       "hourglass_form": form},
             "time": {"end": 1.0, "output_interval": 1.0}}
     sim = Simulation(case)
     p = sim.particles
@@ -35,8 +37,11 @@ def pulled_prism(dx, length=0.21, width=0.04, speed=0.02, elongation=3e-4, floor
     return sim, peak
 
 
-@pytest.mark.parametrize("dx,width,frame", [(0.015, 0.045, "fixed"), (0.01, 0.04, "fixed"), (0.01, 0.04, "rotating")])
-def test_one_crack_dissipates_the_fracture_energy_and_then_carries_nothing(dx, width, frame):
+@pytest.mark.parametrize("dx,width,frame,form", [(0.015, 0.045, "fixed", "ganzenmueller"),
+                                                  (0.01, 0.04, "fixed", "ganzenmueller"),
+                                                  (0.01, 0.04, "rotating", "ganzenmueller"),
+                                                  (0.01, 0.04, "fixed", "variational")])
+def test_one_crack_dissipates_the_fracture_energy_and_then_carries_nothing(dx, width, frame, form):
     # acceptance: dissipation per crack = G_f within 10 % at two spacings (measured 1.03 and
     # 1.02 at 15 and 10 mm with the default crack band of 2 dx: the crack localises in one
     # layer next to the held end, which the nodal integration spreads over about two); after
@@ -46,8 +51,9 @@ def test_one_crack_dissipates_the_fracture_energy_and_then_carries_nothing(dx, w
     # the crack starts at the stress concentration next to the held end layer. The hourglass
     # damage floor is off here: at its default 0.25 it bridges the open crack (0.24 f_t left
     # at 10 mm), see docs/method.md. The rotating crack frame (crack_frame: rotating) must do
-    # the same: in a prism pulled along its axis the principal directions stay put.
-    sim, peak = pulled_prism(dx, width=width, frame=frame)
+    # the same: in a prism pulled along its axis the principal directions stay put. So must
+    # the variational hourglass form (solver.hourglass_form; measured 1.03 G_f, 2e-4 f_t).
+    sim, peak = pulled_prism(dx, width=width, frame=frame, form=form)
     p, mat = sim.particles, sim.case["material"]
     ft, gf = mat["tensile_strength"], mat["fracture_energy"]
     assert_allclose(peak, ft, rtol=0.05)

@@ -57,6 +57,7 @@ class Simulation:
         self._planes = model.pairs.planes  # the plane coordinates with NaN as 0, as the kernels take them
         n, pairs = model.particles.n, model.nl.pairs
         self._hg_scale = np.ones(n)  # hourglass stiffness factors (tlsph._damage_scale)
+        self._hg_Q, self._hg_direct = np.zeros((n, 3, 3)), np.zeros((n, 3))  # variational hourglass: Q, direct force
         self._pair_c_hg = np.empty(pairs)  # hourglass and viscous coefficients per pair
         self._pair_c_av = np.empty(pairs)
         self.time = 0.0
@@ -114,13 +115,20 @@ class Simulation:
 
     def _pair_forces(self, hg_scale, av_alpha, av_beta):
         """Stress-divergence, hourglass and viscous forces into f_stress, f_hg and f_av
-        (tlsph._pair_coefficients, then tlsph._forces) for the current deformation and stress."""
-        p, el, m = self.particles, self.materials, self.assembly
+        (tlsph._pair_coefficients, then tlsph._forces; the variational hourglass form by
+        tlsph._hourglass_stress and _hourglass_forces) for the current deformation and stress."""
+        p, el, m, s = self.particles, self.materials, self.assembly, self.case["solver"]
+        variational = s["hourglass_form"] == "variational"
+        alpha_hg = s["hourglass_coefficient"]
         tlsph._pair_coefficients(m.pairs, p.x, p.v, p.mass, p.vol, p.rho0, p.J, p.F, el.E, el.c, self.h,
-                                 self.case["solver"]["hourglass_coefficient"], hg_scale, av_alpha, av_beta,
+                                 0.0 if variational else alpha_hg, hg_scale, av_alpha, av_beta,
                                  self._pair_c_hg, self._pair_c_av)
         tlsph._forces(m.pairs, p.x, p.v, p.vol, p.P, m.Gsum, self._pair_c_hg, self._pair_c_av, self.f_stress, p.f_hg,
                       p.f_av, self._av_power)
+        if variational:
+            Q, fd = self._hg_Q, self._hg_direct
+            tlsph._hourglass_stress(m.pairs, p.x, p.F, p.vol, el.E, alpha_hg, hg_scale, Q, fd)
+            tlsph._hourglass_forces(m.pairs, p.vol, Q, m.Gsum, fd, p.f_hg)
 
     def _power(self):
         """Power of each recorded work; moving rigid bodies add the contact reaction and gravity

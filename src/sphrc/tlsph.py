@@ -403,6 +403,89 @@ def _forces(pairs, x, v, vol, P, Gsum, c_hg, c_av, f_stress, f_hg, f_av, p_av):
         f_av[i, 2] = fa2
 
 
+@kernel(inline="always", fastmath=True)
+def _hourglass_stress_at(i, x, F, vol, E, alpha_hg, hg_scale, offsets, nbr, mirror, planes, dX, hg_w, q):
+    """V_i Q_i into q[:3] and the direct force into q[3] for particle i (_hourglass_stress)."""
+    q[:] = 0.0
+    for k in range(offsets[i], offsets[i + 1]):
+        j = nbr[k]
+        m = mirror[k]
+        kij = alpha_hg * 0.5 * (E[i] + E[j]) * hg_scale[i] * hg_scale[j] * vol[i] * vol[j] * hg_w[k]
+        if kij == 0.0:
+            continue
+        s0 = _sign(m, 0)
+        s1 = _sign(m, 1)
+        s2 = _sign(m, 2)
+        X0 = dX[k, 0]
+        X1 = dX[k, 1]
+        X2 = dX[k, 2]
+        x0, x1, x2 = _separation(x, i, j, m, planes)
+        # k_ij e_ij, e = 1/2 (F_i + M F_j M) X - x
+        g0 = kij * (0.5 * ((F[i, 0, 0] + F[j, 0, 0]) * X0 + (F[i, 0, 1] + s0 * s1 * F[j, 0, 1]) * X1
+                           + (F[i, 0, 2] + s0 * s2 * F[j, 0, 2]) * X2) - x0)
+        g1 = kij * (0.5 * ((F[i, 1, 0] + s1 * s0 * F[j, 1, 0]) * X0 + (F[i, 1, 1] + F[j, 1, 1]) * X1
+                           + (F[i, 1, 2] + s1 * s2 * F[j, 1, 2]) * X2) - x1)
+        g2 = kij * (0.5 * ((F[i, 2, 0] + s2 * s0 * F[j, 2, 0]) * X0 + (F[i, 2, 1] + s2 * s1 * F[j, 2, 1]) * X1
+                           + (F[i, 2, 2] + F[j, 2, 2]) * X2) - x2)
+        q[0, 0] += 0.5 * g0 * X0
+        q[0, 1] += 0.5 * g0 * X1
+        q[0, 2] += 0.5 * g0 * X2
+        q[1, 0] += 0.5 * g1 * X0
+        q[1, 1] += 0.5 * g1 * X1
+        q[1, 2] += 0.5 * g1 * X2
+        q[2, 0] += 0.5 * g2 * X0
+        q[2, 1] += 0.5 * g2 * X1
+        q[2, 2] += 0.5 * g2 * X2
+        q[3, 0] -= g0
+        q[3, 1] -= g1
+        q[3, 2] -= g2
+
+
+@kernel(parallel=True, fastmath=True)
+def _hourglass_stress(pairs, x, F, vol, E, alpha_hg, hg_scale, Q, f_direct):
+    """Variational hourglass control, the energy E_hg = sum over pairs 1/2 k_ij |e_ij|^2 with
+    e_ij = 1/2 (F_i + M F_j M) X_ij - x_ij (zero in any quadratic displacement field) and
+    k_ij = alpha (E_i + E_j) / 2 s_i s_j V_i V_j W_ij / |X_ij|^2 (Ganzenmueller's stiffness, s
+    the damage factors of _damage_scale). Per particle: the pseudo-stress Q_i = dE_hg/dF_i / V_i
+    = sum_j k_ij e_ij (x) X_ij / (2 V_i) and the force of the explicit x_ij, -sum_j k_ij e_ij;
+    the F part of -dE_hg/dx follows from Q as the stress divergence from P (_hourglass_forces)."""
+    offsets, nbr, mirror, planes, dX, hg_w = pairs.offsets, pairs.nbr, pairs.mirror, pairs.planes, pairs.dX, pairs.hg_weight
+    n = x.shape[0]
+    nchunk = _chunks(n)
+    for ch in prange(nchunk):
+        q = np.empty((4, 3))
+        for i in range(ch * n // nchunk, (ch + 1) * n // nchunk):
+            _hourglass_stress_at(i, x, F, vol, E, alpha_hg, hg_scale, offsets, nbr, mirror, planes, dX, hg_w, q)
+            for a in range(3):
+                f_direct[i, a] = q[3, a]
+                for b in range(3):
+                    Q[i, a, b] = q[a, b] / vol[i]
+
+
+@kernel(parallel=True, fastmath=True)
+def _hourglass_forces(pairs, vol, Q, Gsum, f_direct, f_hg):
+    """f_hg_i = f_direct_i + V_i Q_i Gsum_i - sum_j V_j M Q_j G_(j, Ri): -dE_hg/dx_i of
+    _hourglass_stress, the F part assembled as the stress divergence of _forces."""
+    offsets, nbr, mirror, Grev = pairs.offsets, pairs.nbr, pairs.mirror, pairs.Grev
+    for i in prange(vol.shape[0]):
+        f0 = f_direct[i, 0] + vol[i] * (Q[i, 0, 0] * Gsum[i, 0] + Q[i, 0, 1] * Gsum[i, 1] + Q[i, 0, 2] * Gsum[i, 2])
+        f1 = f_direct[i, 1] + vol[i] * (Q[i, 1, 0] * Gsum[i, 0] + Q[i, 1, 1] * Gsum[i, 1] + Q[i, 1, 2] * Gsum[i, 2])
+        f2 = f_direct[i, 2] + vol[i] * (Q[i, 2, 0] * Gsum[i, 0] + Q[i, 2, 1] * Gsum[i, 1] + Q[i, 2, 2] * Gsum[i, 2])
+        for k in range(offsets[i], offsets[i + 1]):
+            j = nbr[k]
+            m = mirror[k]
+            g0 = Grev[k, 0]
+            g1 = Grev[k, 1]
+            g2 = Grev[k, 2]
+            vj = vol[j]
+            f0 -= vj * _sign(m, 0) * (Q[j, 0, 0] * g0 + Q[j, 0, 1] * g1 + Q[j, 0, 2] * g2)
+            f1 -= vj * _sign(m, 1) * (Q[j, 1, 0] * g0 + Q[j, 1, 1] * g1 + Q[j, 1, 2] * g2)
+            f2 -= vj * _sign(m, 2) * (Q[j, 2, 0] * g0 + Q[j, 2, 1] * g1 + Q[j, 2, 2] * g2)
+        f_hg[i, 0] = f0
+        f_hg[i, 1] = f1
+        f_hg[i, 2] = f2
+
+
 @kernel(parallel=True)
 def _accelerate(mass, f_stress, f_hg, f_av, f_contact, f_rebar, gravity, a):
     n = mass.shape[0]

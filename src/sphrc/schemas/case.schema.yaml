@@ -272,6 +272,10 @@ properties:
         default: 1.0
         minimum: 0
         description: "Ganzenmueller (2015) hourglass-control coefficient alpha (0: off), its stiffness scaled per particle by max(1 - d, hourglass_damage_floor) in damaged concrete. 1: with quadratic weights every rough mode of a 14 x 6 x 6 block is then 5.2 times stiffer (w^2) than its first bending mode, against 0.46 without control (tests/test_spectrum.py); 2 would give 7.5 but costs a bar rebounding from a wall 1.6 % of its speed at every resolution (test_contact.py)."
+      hourglass_form:
+        enum: [ganzenmueller, variational]
+        default: ganzenmueller
+        description: "ganzenmueller: Ganzenmueller's (2015) pair force along x_ij on the error of the linear predictions (not the derivative of an energy; default). variational: the energy sum 1/2 k_ij |e_ij|^2 of the same errors and stiffness, its forces the exact derivative (tlsph._hourglass_stress; an option under test, docs/results.md)."
       hourglass_damage_floor:
         type: number
         default: 0.25
