@@ -24,7 +24,8 @@ def main(figure, paths):
     for a, path in zip(axes[0], paths):
         ds = xr.open_dataset(path)
         spec, height = ds.attrs["specimen"], float(ds.attrs["drop_height_m"])
-        frame = yaml.safe_load(ds.attrs["materials_config"])["materials"]["concrete"].get("crack_frame", "fixed")
+        with open(yaml.safe_load(ds.attrs["run_config"])["materials"]) as f:  # a path from the repository root
+            frame = yaml.safe_load(f)["materials"]["concrete"].get("crack_frame", "fixed")
         a.plot(1e3 * ds.time, 1e3 * ds.midspan_displacement, "C0",
                label=f"SPH, {1e3 * ds.attrs['spacing_m']:g} mm, {frame} crack frame")
         sel = dic[(dic.specimen == spec) & (dic.drop_height.astype(float) == height)]
