@@ -26,13 +26,19 @@ def block(shape=(14, 6, 6), dx=0.01, correction="quadratic", hourglass=0.0, form
     return Simulation(case)
 
 
-def forces(sim, u):
-    """Stress-divergence plus hourglass forces for the displacement field u (linear elastic)."""
+def place(sim, u):
+    """Put the particles at displacement u, at rest, and update F."""
     p = sim.particles
     p.u[:] = u
     p.x[:] = p.X + u
     p.v[:] = 0.0
     sim._update_deformation()
+
+
+def forces(sim, u):
+    """Stress-divergence plus hourglass forces for the displacement field u (linear elastic)."""
+    p = sim.particles
+    place(sim, u)
     lam, G = sim.materials.params[0, 3], sim.materials.params[0, 4]
     eps = 0.5 * (p.F + p.F.transpose(0, 2, 1)) - np.eye(3)
     p.P[:] = 2 * G * eps + lam * np.trace(eps, axis1=1, axis2=2)[:, None, None] * np.eye(3)

@@ -13,7 +13,7 @@ from numpy.testing import assert_allclose
 
 from references import STEEL
 from sphrc.simulation import Simulation
-from spectrum import block, odd_even, spectrum
+from spectrum import block, odd_even, place, spectrum
 from test_spectrum import SHAPE, _modes
 
 
@@ -25,17 +25,9 @@ def quarter_block(form):
     return Simulation(case)
 
 
-def _place(sim, u):
-    p = sim.particles
-    p.u[:] = u
-    p.x[:] = p.X + u
-    p.v[:] = 0.0
-    sim._update_deformation()
-
-
 def hourglass_energy(sim, u, scale):
     """E_hg of the model (each pair once from each side, with half weight), images reflected."""
-    _place(sim, u)
+    place(sim, u)
     p, pairs, E = sim.particles, sim.assembly.pairs, sim.materials.E
     planes = np.nan_to_num(np.asarray(pairs.planes, dtype=float))
     total = 0.0
@@ -52,7 +44,7 @@ def hourglass_energy(sim, u, scale):
 
 
 def hourglass_force(sim, u, scale):
-    _place(sim, u)
+    place(sim, u)
     sim.particles.P[:] = 0.0
     sim._pair_forces(scale, 0.0, 0.0)
     return sim.particles.f_hg.copy()
