@@ -117,9 +117,10 @@ def test_variational_control_leaves_no_rough_mode_below_bending(variational_spec
 
 def test_variational_control_stiffens_bending_little(variational_spectrum):
     # the first bending w^2 rises by 2.4 % over no control (the default form: 1.0 %). The
-    # bound is 3 %, not test_spectrum.py's 2 %: the variational form penalises the whole error
-    # vector, not its projection on x_ij, so the residual of a bending mode that is not exactly
-    # quadratic (near the free ends) costs more; the vibration tests run the default form
+    # bound, 3 %, was set after that measurement, not from a reference (test_spectrum.py has
+    # 2 %): the variational form penalises the whole error vector, not its projection on x_ij,
+    # so the residual of a bending mode that is not exactly quadratic costs more. The reference
+    # check is test_vibration.py's: the beam's frequency against Timoshenko with this form
     (w2, _, smooth, _), _ = variational_spectrum
     lo, _, lo_smooth, _ = spectrum(block(SHAPE, hourglass=0.0))
     bend = w2[_modes(w2, smooth)[2][0]]
