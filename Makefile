@@ -7,7 +7,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-stamp
 JOBS ?= 2
 
-.PHONY: study validation validation-peaks validation-fine validation-friction validation-rotating report test test-quick bench lint clean clean-cache
+.PHONY: study convergence convergence-rotating validation validation-peaks validation-fine validation-friction validation-rotating report test test-quick bench lint clean clean-cache
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -17,6 +17,14 @@ $(STAMP): pyproject.toml
 
 study: $(STAMP)
 	$(BIN)/snakemake --profile workflow/profiles/default
+
+# the solver issue's 1.2 m resolution ladder (S1616, S1322 at 25 to 10 mm), about 1 h 45 min on 2
+# cores; convergence-rotating the same with the rotating crack frame
+convergence: $(STAMP)
+	$(BIN)/snakemake --profile workflow/profiles/default --configfile config/config.yaml config/convergence.yaml --config threads=1
+
+convergence-rotating: $(STAMP)
+	$(BIN)/snakemake --profile workflow/profiles/default --configfile config/config.yaml config/convergence.yaml config/convergence_rotating.yaml --config threads=1
 
 validation: $(STAMP)
 	$(BIN)/snakemake --profile workflow/profiles/default --configfile config/config.yaml config/validation.yaml

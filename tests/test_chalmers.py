@@ -163,6 +163,15 @@ def test_comparison_errors_on_synthetic_data(tmp_path):
     assert_allclose([row["sph_dx12.5mm"], row.sph_error_percent, row["model A"], row["model A error_percent"]],
                     [20.0, -20.0, 30.0, 20.0])
     assert row.converged
+    # the method-1 residual (a record mean) is compared with the simulated residual under its
+    # own name: a measured 8 mm against the synthetic residual r gives 100 (r / 8 - 1) %
+    path.write_text(path.read_text() + "S1616,1.2,mean,residual_record_mean_displacement,8,mm,test\n")
+    both = comparison_table(study(spacings=(0.025, 0.0125)), load_measurements(path))
+    rows = both[(both.specimen == "S1616") & (both.drop_height_m == 1.2)].set_index("quantity")
+    r = rows.loc["residual_midspan_displacement", "sph_dx12.5mm"]
+    assert np.isfinite(r) and r > 0
+    assert_allclose([rows.loc["residual_record_mean_displacement", "sph_dx12.5mm"],
+                     rows.loc["residual_record_mean_displacement", "sph_error_percent"]], [r, 100 * (r / 8 - 1)])
     write_comparison(table, tmp_path / "c.md", tmp_path / "c.csv", "test")
     assert "model A" in (tmp_path / "c.md").read_text()
 

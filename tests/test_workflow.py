@@ -66,6 +66,20 @@ def test_a_validation_overlay_plans_the_four_series_at_its_spacings(workdir, ove
     assert f"results/{overlay}/runs/Chalmers-20kg/H5m_dx7.14mm.nc" in out.stdout + out.stderr
 
 
+def test_the_rotating_ladder_plans_both_beams_with_the_rotating_materials(workdir):
+    # `make convergence-rotating`: S1616 and S1322 from 1.2 m at four spacings, with the
+    # materials file that differs from the default one only by the crack frame
+    out = snakemake("-n", "--cores", "2", "--configfile", "config/config.yaml", "config/convergence.yaml",
+                    "config/convergence_rotating.yaml", cwd=workdir)
+    assert out.returncode == 0, out.stderr
+    assert job_counts(out.stdout + out.stderr)["simulate_impact"] == 8
+    assert "results/convergence_rotating/runs/S1322/H1.2m_dx10mm.nc" in out.stdout + out.stderr
+    default = yaml.safe_load((workdir / "resources/materials.yaml").read_text())
+    rotating = yaml.safe_load((workdir / "resources/materials_rotating.yaml").read_text())
+    assert rotating["materials"]["concrete"].pop("crack_frame") == "rotating"
+    assert rotating["materials"] == default["materials"] and rotating["bond"] == default["bond"]
+
+
 @pytest.mark.parametrize("config, message", [
     ("study: {specimens: [S1616], drop_heights: [-0.3], spacings: [0.025]}",
      "'study.drop_heights.0' = -0.3 is not allowed: must be > 0"),

@@ -195,6 +195,7 @@ def aggregate(runs):
 QUANTITIES = {  # quantity: {unit: factor to SI}
     "peak_midspan_displacement": {"mm": 1e-3, "m": 1.0},
     "residual_midspan_displacement": {"mm": 1e-3, "m": 1.0},
+    "residual_record_mean_displacement": {"mm": 1e-3, "m": 1.0},
     "time_to_peak_displacement": {"ms": 1e-3, "s": 1.0},
     "peak_impact_force": {"kN": 1e3, "N": 1.0},
     "peak_support_reaction": {"kN": 1e3, "N": 1.0},

@@ -343,7 +343,7 @@ def plot_design_chart(sweep, study, measurements, png, pdf):
 def plot_comparison(table, png, pdf):
     """Per drop, each quantity of ``validation.comparison_table``: the measured mean with the
     range of the single tests, SPH at every spacing (finest darkest), the 2DOF model and the
-    published models."""
+    published models; beside the residual, the tests' record mean (method 1) where given."""
     quantities = [("peak_midspan_displacement", "peak deflection (mm)"),
                   ("residual_midspan_displacement", "residual deflection (mm)"),
                   ("time_to_peak_displacement", "time to peak (ms)"), ("peak_impact_force", "peak force (kN)")]
@@ -369,6 +369,11 @@ def plot_comparison(table, png, pdf):
             for k, col in enumerate(others):
                 if sub[col].notna().any():
                     a.plot(x - 0.24, sub[col], "dvx+"[k % 4], color=f"C{3 + k}", label=col)
+            record = table[table.quantity == "residual_record_mean_displacement"]
+            if var == "residual_midspan_displacement" and record.measured_mean.notna().any():
+                record = record.set_index(["specimen", "drop_height_m"]).reindex([tuple(d) for d in drops])
+                a.plot(x, record.measured_mean, "o", mfc="none", color="k", label="measured record mean (method 1)")
+                a.legend(fontsize=6)
             if not np.isfinite(sub.measured_mean.to_numpy(float)).any():
                 a.text(0.02, 0.98, "no measured value", transform=a.transAxes, va="top", fontsize=7, color="0.4")
             a.set_xticks(x, [f"{sp}\nH = {h:g} m" for sp, h in drops], fontsize=6)

@@ -12,7 +12,11 @@ from .study import QUANTITIES, _read_table, measured, measured_samples
 CONVERGED = 0.05
 COMPARED = [("peak_midspan_displacement", "mm", 1e3), ("residual_midspan_displacement", "mm", 1e3),
             ("time_to_peak_displacement", "ms", 1e3), ("peak_impact_force", "kN", 1e-3),
-            ("impact_impulse", "N s", 1.0)]
+            ("impact_impulse", "N s", 1.0), ("residual_record_mean_displacement", "mm", 1e3)]
+# measured quantities that the simulation gives under another name: the thesis' method-1 residual
+# (the mean over the last 5 ms of the DIC record) beside the study's residual, the mean over its
+# last residual_window of the run, which is also a record mean (method 2, at rest, is the target)
+SIMULATED_AS = {"residual_record_mean_displacement": "residual_midspan_displacement"}
 PUBLISHED_COLUMNS = ["specimen", "drop_height", "model", "quantity", "value", "unit", "source"]
 
 
@@ -53,17 +57,18 @@ def comparison_table(study, measurements, reduced=None, published=None):
             converged = (len(spacings) > 1 and np.isfinite(peaks[:2]).all()
                          and abs(peaks[0] / peaks[1] - 1) <= CONVERGED)
             for var, unit, scale in COMPARED:
+                sim = SIMULATED_AS.get(var, var)
                 mean, source = measured(measurements, str(sp), float(h), var)
                 tests = measured_samples(measurements, str(sp), float(h), var) * scale
                 row = {"specimen": str(sp), "drop_height_m": float(h), "quantity": var, "unit": unit,
                        "measured_mean": mean * scale, "measured_min": tests.min() if len(tests) else np.nan,
                        "measured_max": tests.max() if len(tests) else np.nan, "tests": len(tests)}
                 for dx in spacings[::-1]:
-                    row[f"sph_dx{dx * 1e3:g}mm"] = float(runs[var].sel(spacing=dx)) * scale
-                fine = float(runs[var].sel(spacing=spacings[0])) * scale
+                    row[f"sph_dx{dx * 1e3:g}mm"] = float(runs[sim].sel(spacing=dx)) * scale
+                fine = float(runs[sim].sel(spacing=spacings[0])) * scale
                 row.update(sph_error_percent=_error(fine, mean * scale), converged=bool(converged),
                            **device_shares(runs.sel(spacing=spacings[0])))
-                if reduced is not None and var in reduced:
+                if reduced is not None and var in reduced:  # the 2DOF residual is at rest: method 2 only
                     v = float(reduced[var].sel(specimen=sp, drop_height=h)) * scale
                     row.update({"2dof": v, "2dof_error_percent": _error(v, mean * scale)})
                 if published is not None:
