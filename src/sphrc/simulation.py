@@ -185,6 +185,14 @@ class Simulation:
         if not jmin > 0.0:
             bad = int(np.argmin(p.J))
             self._unstable(bad, f"is inverted (det F = {p.J[bad]:.3g})")
+        supplied = (self._initial_energy + max(self.work["gravity_work"], 0.0)
+                    + max(self.work["boundary_work"], 0.0))
+        if supplied > 0.0 and self.work["hourglass_work"] > self.case["solver"]["hourglass_release_limit"] * supplied:
+            bad = int(np.argmax((p.f_hg * p.v).sum(axis=1)))
+            self._unstable(bad, f"receives the most hourglass power: the hourglass forces have done "
+                                f"{self.work['hourglass_work']:.4g} J of net work on the particles, more than "
+                                f"solver.hourglass_release_limit = {self.case['solver']['hourglass_release_limit']:g} "
+                                f"of the {supplied:.4g} J supplied (they are feeding the motion)")
         if dt < 1e-3 * self._dt0:
             bad = int(np.argmax((p.v ** 2).sum(axis=1)))
             self._unstable(bad, f"moves at {np.linalg.norm(p.v[bad]):.3g} m/s: the time step collapsed "

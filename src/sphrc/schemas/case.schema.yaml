@@ -276,6 +276,11 @@ properties:
         enum: [ganzenmueller, variational]
         default: ganzenmueller
         description: "ganzenmueller: Ganzenmueller's (2015) pair force along x_ij on the error of the linear predictions (not the derivative of an energy; default). variational: the energy sum 1/2 k_ij |e_ij|^2 of the same errors and stiffness, its forces the exact derivative (tlsph._hourglass_stress; an option under test, docs/results.md)."
+      hourglass_release_limit:
+        type: number
+        default: 0.1
+        exclusiveMinimum: 0
+        description: "Largest net work the hourglass forces may do on the particles, as a fraction of the energy supplied (initial kinetic energy plus positive gravity and boundary work). Forces derived from an energy 1/2 k |e|^2 that is zero at the start can only take energy in (net work <= 0); Ganzenmueller's are not derived from one and gave back up to 5 % at a beam's peak. Beyond the limit the run stops as unstable: the control is feeding the motion (Chalmers Series 4 with the rotating crack frame, 80 % by 40 ms before this check; docs/validation.md)."
       hourglass_damage_floor:
         type: number
         default: 0.25
