@@ -172,6 +172,7 @@ def test_comparison_errors_on_synthetic_data(tmp_path):
     assert np.isfinite(r) and r > 0
     assert_allclose([rows.loc["residual_record_mean_displacement", "sph_dx12.5mm"],
                      rows.loc["residual_record_mean_displacement", "sph_error_percent"]], [r, 100 * (r / 8 - 1)])
+    assert "residual_record_mean_displacement" not in set(table.quantity)  # no such measured value there
     write_comparison(table, tmp_path / "c.md", tmp_path / "c.csv", "test")
     assert "model A" in (tmp_path / "c.md").read_text()
 

@@ -59,6 +59,8 @@ def comparison_table(study, measurements, reduced=None, published=None):
             for var, unit, scale in COMPARED:
                 sim = SIMULATED_AS.get(var, var)
                 mean, source = measured(measurements, str(sp), float(h), var)
+                if var != sim and source is None:  # a second reference only where the tests give it
+                    continue
                 tests = measured_samples(measurements, str(sp), float(h), var) * scale
                 row = {"specimen": str(sp), "drop_height_m": float(h), "quantity": var, "unit": unit,
                        "measured_mean": mean * scale, "measured_min": tests.min() if len(tests) else np.nan,
