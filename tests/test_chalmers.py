@@ -173,6 +173,9 @@ def test_comparison_errors_on_synthetic_data(tmp_path):
     assert_allclose([rows.loc["residual_record_mean_displacement", "sph_dx12.5mm"],
                      rows.loc["residual_record_mean_displacement", "sph_error_percent"]], [r, 100 * (r / 8 - 1)])
     assert "residual_record_mean_displacement" not in set(table.quantity)  # no such measured value there
+    from sphrc.study_plots import plot_comparison
+    plot_comparison(both, tmp_path / "c.png", tmp_path / "c.pdf")  # the record mean beside the residual
+    assert (tmp_path / "c.png").stat().st_size > 0
     write_comparison(table, tmp_path / "c.md", tmp_path / "c.csv", "test")
     assert "model A" in (tmp_path / "c.md").read_text()
 

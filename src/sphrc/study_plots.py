@@ -354,6 +354,8 @@ def plot_comparison(table, png, pdf):
              "tests", "sph_error_percent", "converged", "source", "2dof", "viscosity_share_percent",
              "hourglass_share_percent"}
     others = [c for c in table.columns if c not in fixed and not c.startswith("sph_dx") and not c.endswith("error_percent")]
+    record = table[table.quantity == "residual_record_mean_displacement"]  # only rows with a measured value
+    record = record.set_index(["specimen", "drop_height_m"]).reindex([tuple(d) for d in drops]) if len(record) else record
     with plt.rc_context(STYLE):
         fig, axes = plt.subplots(1, 4, figsize=(15, 3.6), constrained_layout=True)
         for a, (var, ylabel) in zip(axes, quantities):
@@ -369,9 +371,7 @@ def plot_comparison(table, png, pdf):
             for k, col in enumerate(others):
                 if sub[col].notna().any():
                     a.plot(x - 0.24, sub[col], "dvx+"[k % 4], color=f"C{3 + k}", label=col)
-            record = table[table.quantity == "residual_record_mean_displacement"]
-            if var == "residual_midspan_displacement" and record.measured_mean.notna().any():
-                record = record.set_index(["specimen", "drop_height_m"]).reindex([tuple(d) for d in drops])
+            if var == "residual_midspan_displacement" and len(record):
                 a.plot(x, record.measured_mean, "o", mfc="none", color="k", label="measured record mean (method 1)")
                 a.legend(fontsize=6)
             if not np.isfinite(sub.measured_mean.to_numpy(float)).any():
