@@ -1,6 +1,7 @@
 """The command line: netCDF output with CF attributes, progress, errors, instability."""
 
 import numpy as np
+import pytest
 import xarray as xr
 import yaml
 
@@ -68,6 +69,17 @@ def test_unstable_run_stops_and_keeps_history(tmp_path, capsys):
     assert ds.attrs["status"].startswith("unstable")
     assert ds.sizes["time"] >= 1
     assert np.isfinite(ds.kinetic_energy).all()
+
+
+@pytest.mark.parametrize("keep", [False, True])
+def test_an_unstable_run_removes_its_checkpoints_unless_asked_to_keep_them(tmp_path, keep):
+    # its file holds the history; resuming the same case would stop at the same step, and a
+    # changed case would refuse the checkpoint (a workflow re-run after a config change)
+    unstable = dict(BAR, solver={"cfl": 1.0}, time={"end": 1e-4, "output_interval": 1e-6})
+    out = tmp_path / "unstable.nc"
+    args = ["run", str(write_case(tmp_path, unstable)), "-o", str(out), "-q", "--checkpoint-steps", "2"]
+    assert main(args + ["--keep-checkpoints"] * keep) == 3
+    assert bool(list(tmp_path.glob("unstable.nc.checkpoint/checkpoint-*.npz"))) == keep
 
 
 def test_specimen_command_and_paraview_series(tmp_path, capsys):

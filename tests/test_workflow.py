@@ -98,6 +98,26 @@ def test_bad_config_value_stops_before_any_job(workdir, config, message):
     assert "generate_specimen" not in text and "simulate_impact" not in text
 
 
+def test_a_run_that_goes_unstable_keeps_its_history_and_the_workflow_goes_on(workdir):
+    # the brief's "nothing is lost": `sphrc run` writes the history up to the stop and exits 3;
+    # in the workflow that file is the job's output (a failed job's output would be deleted by
+    # Snakemake), marked by its status. The case is test_cli's bar with CFL 1, beyond the
+    # explicit limit, as a verification case of a scratch config
+    from test_cli import BAR
+
+    case = dict(BAR, name="unstable-bar", solver={"cfl": 1.0}, time={"end": 1e-4, "output_interval": 1e-6})
+    (workdir / "unstable.yaml").write_text(yaml.safe_dump(case))
+    (workdir / "overlay.yaml").write_text("verification: {cases: {unstable_bar: unstable.yaml}, spacings: [0.005]}\n")
+    target = "results/verification/runs/unstable_bar/dx5mm.nc"
+    out = snakemake("--cores", "1", "--configfile", "config/config.yaml", "overlay.yaml", "--", target, cwd=workdir)
+    text = out.stdout + out.stderr
+    assert out.returncode == 0, text[-3000:]
+    assert f"sphrc: {target} stopped as unstable (kept, marked incomplete)" in text
+    with xr.open_dataset(workdir / target) as ds:
+        assert ds.attrs["status"].startswith("unstable: run became unstable at step")
+        assert ds.sizes["time"] >= 1 and np.isfinite(ds.kinetic_energy).all()
+
+
 def test_slurm_local_profile_is_the_slurm_profile_but_for_account_partition_and_status_checks():
     profiles = ROOT / "workflow" / "profiles"
     cluster = yaml.safe_load((profiles / "slurm" / "config.yaml").read_text())

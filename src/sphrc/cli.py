@@ -6,6 +6,8 @@ import sys
 
 import numba
 
+UNSTABLE = 3  # exit code of a run that stopped as unstable (its history is written all the same)
+
 
 def _guarded(what, path, build):
     """(build(), 0), or (None, 2) with a message naming ``path`` when a file cannot be read or
@@ -76,7 +78,7 @@ def _run(args):
     try:
         sim.run(progress=not args.quiet, checkpointer=ckpt)
     except InstabilityError as err:
-        status, code = f"unstable: {err}", 3
+        status, code = f"unstable: {err}", UNSTABLE
         print(f"sphrc: {err}; the history up to t = {err.time:.6e} s is kept in {out}", file=sys.stderr)
     except RunInterrupted as err:
         print(f"sphrc: {name}: {err}; run the same command again to resume", file=sys.stderr)
@@ -89,7 +91,7 @@ def _run(args):
                                restarted_from_step=-1 if restarted is None else restarted,
                                pair_interactions=sim.nl.pairs))  # an ImpactSimulation's dataset has the last four too
     write_netcdf(ds, out)
-    if status == "complete" and not args.keep_checkpoints:
+    if not args.keep_checkpoints:  # the output holds everything; an unstable run would stop at the same step again
         ckpt.clear()
     if args.vtk and "snapshot" in ds.coords:
         from .vtk import snapshots_from_dataset, write_series
@@ -185,7 +187,7 @@ def main(argv=None):
     ck.add_argument("--fresh", action="store_true", help="delete existing checkpoints and start from t = 0")
     ck.add_argument("--force-restart", action="store_true",
                     help="resume even from a checkpoint of a different config or code version")
-    ck.add_argument("--keep-checkpoints", action="store_true", help="keep the checkpoints of a completed run")
+    ck.add_argument("--keep-checkpoints", action="store_true", help="keep the checkpoints of a finished run (complete or stopped as unstable)")
     run.set_defaults(func=_run)
     red = sub.add_parser("reduced", help="run the 2DOF model (weight + equivalent beam) of an impact case",
                          formatter_class=fmt)
