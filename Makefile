@@ -7,7 +7,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-stamp
 JOBS ?= 2
 
-.PHONY: study convergence convergence-rotating validation validation-peaks validation-fine validation-friction validation-rotating report test test-quick bench lint clean clean-cache
+.PHONY: study convergence convergence-rotating convergence-rotating-variational validation-rotating-variational validation validation-peaks validation-fine validation-friction validation-rotating report test test-quick bench lint clean clean-cache
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -25,6 +25,13 @@ convergence: $(STAMP)
 
 convergence-rotating: $(STAMP)
 	$(BIN)/snakemake --profile workflow/profiles/default --configfile config/config.yaml config/convergence.yaml config/convergence_rotating.yaml --config threads=1
+
+# both rotating studies with the variational hourglass control (the decision rule of 2026-12-25)
+convergence-rotating-variational: $(STAMP)
+	$(BIN)/snakemake --profile workflow/profiles/default --configfile config/config.yaml config/convergence.yaml config/convergence_rotating.yaml config/convergence_rotating_variational.yaml --config threads=1
+
+validation-rotating-variational: $(STAMP)
+	$(BIN)/snakemake --profile workflow/profiles/default --configfile config/config.yaml config/validation.yaml config/validation_rotating.yaml config/validation_rotating_variational.yaml --config threads=1
 
 validation: $(STAMP)
 	$(BIN)/snakemake --profile workflow/profiles/default --configfile config/config.yaml config/validation.yaml

@@ -80,6 +80,28 @@ def test_the_rotating_ladder_plans_both_beams_with_the_rotating_materials(workdi
     assert rotating["materials"] == default["materials"] and rotating["bond"] == default["bond"]
 
 
+@pytest.mark.parametrize("base, overlays, case", [
+    ("convergence", ["convergence_rotating"], "S1322/H1.2m_dx10mm"),
+    ("validation", ["validation_rotating"], "Chalmers-20kg/H5m_dx7.14mm"),
+])
+def test_the_variational_overlays_run_the_rotating_studies_with_the_variational_control(workdir, base, overlays, case):
+    # `make convergence-rotating-variational` and `make validation-rotating-variational`: the
+    # rotating study's runs, in a results directory of their own, with the variational form in
+    # every case file and the rotating materials; the case file of the finest run is built
+    overlay = f"{overlays[-1]}_variational"
+    configs = ["config/config.yaml", f"config/{base}.yaml"] + [f"config/{o}.yaml" for o in overlays + [overlay]]
+    plan = snakemake("-n", "--cores", "2", "--configfile", *configs, cwd=workdir)
+    assert plan.returncode == 0, plan.stderr
+    assert job_counts(plan.stdout + plan.stderr)["simulate_impact"] == 8
+    target = f"results/{overlay}/cases/{case}.yaml"
+    out = snakemake("--cores", "1", "--configfile", *configs, "--", target, cwd=workdir)
+    assert out.returncode == 0, out.stdout[-3000:]
+    built = yaml.safe_load((workdir / target).read_text())
+    assert built["solver"]["hourglass_form"] == "variational"
+    assert Path(built["materials"]).name == ("materials_rotating.yaml" if base == "convergence"
+                                             else "materials_chalmers2018_rotating.yaml")
+
+
 @pytest.mark.parametrize("config, message", [
     ("study: {specimens: [S1616], drop_heights: [-0.3], spacings: [0.025]}",
      "'study.drop_heights.0' = -0.3 is not allowed: must be > 0"),
