@@ -2,12 +2,12 @@
 numerical devices' shares of the input at the peak and at the end, the largest net work of the
 hourglass control, the largest kinetic energy from a given time on, and the energy error.
 
-    python docs/scripts/energy_shares.py RUN.nc [RUN.nc ...] [--from 0.025]
+    python docs/scripts/energy_shares.py RUN.nc [RUN.nc ...] [--from 0.025] [--deflection VAR]
 
 The input is the energy supplied: the drop energy (the initial kinetic energy) plus the
 positive part of the gravity and boundary work, as in solver.hourglass_release_limit. The peak
-is that of the DIC-like deflection (mid-height, relative to the support) where the run has it
-and the study asks for it (Chalmers), else of the mid-span displacement.
+is that of ``--deflection``: the DIC-like deflection (mid-height, relative to the support; the
+Chalmers tests, the default) or the mid-span displacement (the Fujikake studies).
 """
 
 import argparse
@@ -16,10 +16,9 @@ import numpy as np
 import xarray as xr
 
 
-def shares(ds, after):
+def shares(ds, after, deflection):
     t = ds.time.values
-    measure = measured_at_mid_height(ds)
-    w = ds["midspan_deflection_mid_height" if measure else "midspan_displacement"].values
+    w = ds[deflection].values
     peak = int(np.nanargmax(w))
     supplied = (ds.attrs["drop_energy_J"] + np.maximum(ds.gravity_work.values, 0.0)
                 + np.maximum(ds.boundary_work.values, 0.0))
@@ -45,20 +44,17 @@ def shares(ds, after):
     }
 
 
-def measured_at_mid_height(ds):
-    """True where the run's study measured the deflection at mid-height (the Chalmers DIC)."""
-    return "midspan_deflection_mid_height" in ds and "Chalmers" in str(ds.attrs.get("specimen", ""))
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("runs", nargs="+")
     ap.add_argument("--from", dest="after", type=float, default=0.025, help="start of the late window, s")
+    ap.add_argument("--deflection", default="midspan_deflection_mid_height",
+                    choices=["midspan_deflection_mid_height", "midspan_displacement"])
     args = ap.parse_args()
     for path in args.runs:
         with xr.open_dataset(path) as ds:
             print(path)
-            for key, value in shares(ds, args.after).items():
+            for key, value in shares(ds, args.after, args.deflection).items():
                 print(f"  {key:22s} {value:.4g}" if isinstance(value, float) else f"  {key:22s} {value}")
 
 
