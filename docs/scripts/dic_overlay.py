@@ -24,17 +24,19 @@ def main(figure, paths):
     for a, path in zip(axes[0], paths):
         ds = xr.open_dataset(path)
         spec, height = ds.attrs["specimen"], float(ds.attrs["drop_height_m"])
-        with open(yaml.safe_load(ds.attrs["run_config"])["materials"]) as f:  # a path from the repository root
+        run = yaml.safe_load(ds.attrs["run_config"])
+        with open(run["materials"]) as f:  # a path from the repository root
             frame = yaml.safe_load(f)["materials"]["concrete"].get("crack_frame", "fixed")
+        form = (run.get("solver") or {}).get("hourglass_form", "ganzenmueller")
         a.plot(1e3 * ds.time, 1e3 * ds.midspan_displacement, "C0",
-               label=f"SPH, {1e3 * ds.attrs['spacing_m']:g} mm, {frame} crack frame")
+               label=f"SPH, {1e3 * ds.attrs['spacing_m']:g} mm, {frame} crack frame,\n{form} hourglass control")
         sel = dic[(dic.specimen == spec) & (dic.drop_height.astype(float) == height)]
         a.plot(1e3 * sel.time, 1e3 * sel.si_value, "ks", ms=4, label="test, DIC (one beam)")
         peak, _ = measured(tests, spec, height, "peak_midspan_displacement")
         a.axhline(1e3 * peak, color="k", lw=0.8, ls="--", label="test, mean peak of the series")
         a.set(title=f"{spec}, {height:g} m", xlabel="time after contact (ms)", ylabel="deflection (mm)")
         a.grid(alpha=0.3)
-        a.legend(fontsize=7, loc="lower right")
+        a.legend(fontsize=7, loc="upper left")
     fig.tight_layout()
     fig.savefig(figure, dpi=130)
 
